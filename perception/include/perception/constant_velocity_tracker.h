@@ -1,0 +1,80 @@
+// Multi-object tracking of planar furniture poses: one Kalman filter per object over
+// (x, y, yaw, vx, vy, yaw_rate) with constant-velocity prediction, greedy nearest-first association,
+// birth and deletion. Follows the reference paper, section III-D (tracking management, Eq. 6).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "common/planar_pose.h"
+
+namespace perception {
+
+struct TrackerConfig {
+  double max_speed_mps = 0.5;   // fastest an object moves; widens the gate while a track goes unseen
+  double gate_base_m = 0.3;     // gate right after an update
+  double birth_min_score = 0.5;  // unmatched measurements below this do not start a track
+  int confirm_hits = 3;          // matched measurements (the birth one included) before a track is confirmed
+  int max_missed_frames = 60;    // deleted after more consecutive misses than this (4 s at 15 Hz)
+  double accel_noise_mps2 = 0.5;         // white linear acceleration, per axis
+  double yaw_accel_noise_radps2 = 1.0;   // white angular acceleration
+  double meas_sigma_xy_m = 0.03;
+  double meas_sigma_yaw_rad = 0.06;
+  double initial_velocity_sigma_mps = 0.5;
+  double initial_yaw_rate_sigma_radps = 0.5;
+};
+
+struct PoseMeasurement {
+  std::string class_name;
+  double score = 0.0;
+  common::PlanarPose pose;  // world frame
+};
+
+struct Track {
+  int id = 0;
+  std::string class_name;  // majority vote over the matched measurements
+  common::PlanarPose pose;  // filtered; the prediction when unmatched this frame
+  double vx = 0.0, vy = 0.0;  // m/s, world frame
+  double yaw_rate = 0.0;      // rad/s
+  int hits = 0;
+  int missed_frames = 0;  // consecutive updates without a match
+  bool confirmed = false;  // stays true once reached
+  double last_update_stamp = 0.0;  // s, last matched measurement
+};
+
+class ConstantVelocityTracker {
+ public:
+  // Throws std::invalid_argument on a non-positive sigma, speed or gate, or confirm_hits < 1.
+  explicit ConstantVelocityTracker(TrackerConfig config = {});
+
+  // Predicts every track to `stamp`, associates, corrects, starts and deletes tracks.
+  // Throws std::invalid_argument if stamp is earlier than the previous one.
+  const std::vector<Track>& Update(double stamp, const std::vector<PoseMeasurement>& measurements);
+  const std::vector<Track>& tracks() const { return tracks_; }
+  void Reset();
+
+ private:
+  using Vector6d = Eigen::Matrix<double, 6, 1>;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  struct Filter {  // kept parallel to tracks_
+    Vector6d x;
+    Matrix6d P;
+    std::map<std::string, int> class_votes;
+  };
+
+  void Predict(Filter& filter, double dt) const;
+  void Correct(Filter& filter, const common::PlanarPose& z) const;
+  void Birth(double stamp, const PoseMeasurement& m);
+
+  TrackerConfig config_;
+  std::vector<Track> tracks_;
+  std::vector<Filter> filters_;
+  int next_id_ = 1;
+  bool has_stamp_ = false;
+  double stamp_ = 0.0;
+};
+
+}  // namespace perception

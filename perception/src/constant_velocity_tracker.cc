@@ -1,0 +1,140 @@
+#include "perception/constant_velocity_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include <Eigen/Cholesky>
+
+namespace perception {
+
+ConstantVelocityTracker::ConstantVelocityTracker(TrackerConfig config) : config_(config) {
+  const TrackerConfig& c = config_;
+  const bool positive = c.max_speed_mps >= 0.0 && c.gate_base_m > 0.0 && c.accel_noise_mps2 > 0.0 &&
+                        c.yaw_accel_noise_radps2 > 0.0 && c.meas_sigma_xy_m > 0.0 && c.meas_sigma_yaw_rad > 0.0 &&
+                        c.initial_velocity_sigma_mps > 0.0 && c.initial_yaw_rate_sigma_radps > 0.0;
+  if (!positive || c.confirm_hits < 1 || c.max_missed_frames < 0) {
+    throw std::invalid_argument(
+        "TrackerConfig: expected max_speed_mps >= 0, positive gate and sigmas, confirm_hits >= 1, "
+        "max_missed_frames >= 0");
+  }
+}
+
+void ConstantVelocityTracker::Reset() {
+  tracks_.clear();
+  filters_.clear();
+  next_id_ = 1;
+  has_stamp_ = false;
+  stamp_ = 0.0;
+}
+
+void ConstantVelocityTracker::Predict(Filter& f, double dt) const {
+  Matrix6d F = Matrix6d::Identity();
+  F(0, 3) = F(1, 4) = F(2, 5) = dt;  // Eq. 6
+  // Piecewise-constant white acceleration (Bar-Shalom): G = [dt^2/2, dt], Q = G G^T sigma^2 per axis.
+  Matrix6d Q = Matrix6d::Zero();
+  const double sigma2[3] = {config_.accel_noise_mps2 * config_.accel_noise_mps2,
+                            config_.accel_noise_mps2 * config_.accel_noise_mps2,
+                            config_.yaw_accel_noise_radps2 * config_.yaw_accel_noise_radps2};
+  for (int i = 0; i < 3; ++i) {
+    Q(i, i) = 0.25 * dt * dt * dt * dt * sigma2[i];
+    Q(i, i + 3) = Q(i + 3, i) = 0.5 * dt * dt * dt * sigma2[i];
+    Q(i + 3, i + 3) = dt * dt * sigma2[i];
+  }
+  f.x = F * f.x;
+  f.x(2) = common::WrapAngle(f.x(2));
+  f.P = F * f.P * F.transpose() + Q;
+}
+
+void ConstantVelocityTracker::Correct(Filter& f, const common::PlanarPose& z) const {
+  Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
+  H.leftCols<3>().setIdentity();
+  const Eigen::Vector3d R_diag(config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
+                               config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
+                               config_.meas_sigma_yaw_rad * config_.meas_sigma_yaw_rad);
+  // The yaw innovation is taken the short way round so crossing +-pi is a small correction.
+  const Eigen::Vector3d innovation(z.x - f.x(0), z.y - f.x(1), common::AngleDiff(z.yaw, f.x(2)));
+  const Eigen::Matrix3d S = H * f.P * H.transpose() + Eigen::Matrix3d(R_diag.asDiagonal());
+  const Eigen::Matrix<double, 6, 3> K = S.ldlt().solve(H * f.P).transpose();
+  f.x += K * innovation;
+  f.x(2) = common::WrapAngle(f.x(2));
+  // Joseph form keeps P symmetric positive definite over long runs.
+  const Matrix6d I_KH = Matrix6d::Identity() - K * H;
+  f.P = I_KH * f.P * I_KH.transpose() + K * R_diag.asDiagonal() * K.transpose();
+}
+
+void ConstantVelocityTracker::Birth(double stamp, const PoseMeasurement& m) {
+  Filter f;
+  f.x << m.pose.x, m.pose.y, common::WrapAngle(m.pose.yaw), 0.0, 0.0, 0.0;
+  const double sv = config_.initial_velocity_sigma_mps, sw = config_.initial_yaw_rate_sigma_radps;
+  const double sxy = config_.meas_sigma_xy_m, syaw = config_.meas_sigma_yaw_rad;
+  f.P = Vector6d(sxy * sxy, sxy * sxy, syaw * syaw, sv * sv, sv * sv, sw * sw).asDiagonal();
+  f.class_votes[m.class_name] = 1;
+  Track t;
+  t.id = next_id_++;
+  t.class_name = m.class_name;
+  t.hits = 1;
+  t.confirmed = t.hits >= config_.confirm_hits;
+  t.last_update_stamp = stamp;
+  tracks_.push_back(t);
+  filters_.push_back(f);
+}
+
+const std::vector<Track>& ConstantVelocityTracker::Update(double stamp,
+                                                          const std::vector<PoseMeasurement>& measurements) {
+  if (has_stamp_ && stamp < stamp_) {
+    throw std::invalid_argument("ConstantVelocityTracker::Update: stamp " + std::to_string(stamp) +
+                                " s is earlier than the previous " + std::to_string(stamp_) + " s");
+  }
+  const double dt = has_stamp_ ? stamp - stamp_ : 0.0;
+  has_stamp_ = true;
+  stamp_ = stamp;
+  for (Filter& f : filters_) Predict(f, dt);
+
+  // Greedy bipartite matching: globally shortest predicted-to-measured xy distance first. The gate grows
+  // with the time a track has gone unseen, at the fastest speed an object can move.
+  std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, track, measurement)
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    const double gate = config_.gate_base_m + config_.max_speed_mps * (stamp - tracks_[t].last_update_stamp);
+    for (size_t m = 0; m < measurements.size(); ++m) {
+      const double d = std::hypot(measurements[m].pose.x - filters_[t].x(0), measurements[m].pose.y - filters_[t].x(1));
+      if (d <= gate) pairs.emplace_back(d, t, m);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> track_matched(tracks_.size(), false), meas_matched(measurements.size(), false);
+  for (const auto& [d, t, m] : pairs) {
+    if (track_matched[t] || meas_matched[m]) continue;
+    track_matched[t] = meas_matched[m] = true;
+    Filter& f = filters_[t];
+    Correct(f, measurements[m].pose);
+    Track& track = tracks_[t];
+    const int votes = ++f.class_votes[measurements[m].class_name];
+    if (votes > f.class_votes[track.class_name]) track.class_name = measurements[m].class_name;
+    ++track.hits;
+    track.missed_frames = 0;
+    track.confirmed = track.confirmed || track.hits >= config_.confirm_hits;
+    track.last_update_stamp = stamp;
+  }
+
+  for (size_t t = tracks_.size(); t-- > 0;) {
+    if (track_matched[t] || ++tracks_[t].missed_frames <= config_.max_missed_frames) continue;
+    tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(t));
+    filters_.erase(filters_.begin() + static_cast<std::ptrdiff_t>(t));
+  }
+  for (size_t m = 0; m < measurements.size(); ++m) {
+    if (!meas_matched[m] && measurements[m].score >= config_.birth_min_score) Birth(stamp, measurements[m]);
+  }
+
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    const Vector6d& x = filters_[t].x;
+    tracks_[t].pose = {x(0), x(1), x(2)};
+    tracks_[t].vx = x(3);
+    tracks_[t].vy = x(4);
+    tracks_[t].yaw_rate = x(5);
+  }
+  return tracks_;
+}
+
+}  // namespace perception

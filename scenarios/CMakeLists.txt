@@ -1,0 +1,20 @@
+# scenarios/: scenario files, loader, runner, scorers, report writers and the `testbed` CLI.
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/ReportWriter.cmake)
+
+add_library(testbed_scenarios STATIC
+  src/scenario_config.cc
+  src/scoring.cc
+  src/runner.cc
+)
+add_library(testbed::scenarios ALIAS testbed_scenarios)
+target_include_directories(testbed_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(testbed_scenarios
+  PUBLIC testbed::sim testbed::perception testbed::control testbed::report
+  PRIVATE yaml-cpp testbed_warnings)
+
+add_executable(testbed src/testbed_main.cc)
+target_link_libraries(testbed PRIVATE testbed::scenarios CLI11::CLI11 spdlog::spdlog opencv_imgproc opencv_imgcodecs testbed_warnings)

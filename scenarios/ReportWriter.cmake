@@ -1,0 +1,11 @@
+# Scenario result writers: summary.json, runs.jsonl, TUM trajectories, junit.xml and report.html
+# (shared/CONVENTIONS.md, Outputs). Included by scenarios/CMakeLists.txt; no simulator dependency, so tools
+# that only read results can link it alone.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(testbed_report STATIC ${CMAKE_CURRENT_LIST_DIR}/src/report_writer.cc)
+add_library(testbed::report ALIAS testbed_report)
+target_include_directories(testbed_report PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
+target_link_libraries(testbed_report
+  PUBLIC nlohmann_json::nlohmann_json testbed::common
+  PRIVATE testbed_warnings)

@@ -1,0 +1,340 @@
+#include "scenarios/scenario_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+
+namespace scenarios {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Reads one YAML mapping with a path prefix for error messages and rejects keys nobody read, so a
+// misspelt key is an error instead of a silently kept default.
+class Fields {
+ public:
+  Fields(const std::string& file, const std::string& path, const YAML::Node& node) : file_(file), path_(path), node_(node) {
+    if (!node.IsMap()) Fail(path.empty() ? "(top level)" : path, "expected a mapping");
+  }
+  ~Fields() noexcept(false) {
+    if (std::uncaught_exceptions() > 0) return;
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!read_.count(key)) Fail(Path(key), "unknown key (see scenarios/README.md for the schema)");
+    }
+  }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
+    throw ScenarioError(file_, field, what);
+  }
+  bool Has(const std::string& key) {
+    read_.insert(key);
+    return node_[key].IsDefined() && !node_[key].IsNull();
+  }
+  YAML::Node Node(const std::string& key) {
+    read_.insert(key);
+    return node_[key];
+  }
+  template <typename T>
+  T Required(const std::string& key) {
+    if (!Has(key)) Fail(Path(key), "required field missing");
+    return As<T>(key);
+  }
+  template <typename T>
+  void Optional(const std::string& key, T* value) {
+    if (Has(key)) *value = As<T>(key);
+  }
+  double Positive(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value > 0.0)) Fail(Path(key), "must be > 0, got " + std::to_string(value));
+    return value;
+  }
+  double NonNegative(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value >= 0.0)) Fail(Path(key), "must be >= 0, got " + std::to_string(value));
+    return value;
+  }
+  double Rate(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value >= 0.0 && value <= 1.0)) Fail(Path(key), "must be a rate in [0, 1], got " + std::to_string(value));
+    return value;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  template <typename T>
+  T As(const std::string& key) {
+    try {
+      return node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(Path(key), std::string("expected ") + TypeName<T>());
+    }
+  }
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, std::string>) return "a string";
+    if constexpr (std::is_same_v<T, int>) return "an integer";
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    return "a number";
+  }
+  std::string file_, path_;
+  YAML::Node node_;
+  std::set<std::string> read_;
+};
+
+Range ReadRange(Fields& f, const std::string& key, double scale, bool required, double def = 0.0) {
+  if (!f.Has(key)) {
+    if (required) f.Fail(f.Path(key), "required field missing");
+    return {def, def};
+  }
+  const YAML::Node n = f.Node(key);
+  try {
+    if (n.IsScalar()) {
+      const double v = n.as<double>() * scale;
+      return {v, v};
+    }
+    if (n.IsSequence() && n.size() == 2) {
+      Range r{n[0].as<double>() * scale, n[1].as<double>() * scale};
+      if (r.min > r.max) f.Fail(f.Path(key), "range [min, max] has min > max");
+      return r;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  f.Fail(f.Path(key), "expected a number or a [min, max] range");
+}
+
+PoseRange ReadPoseRange(const std::string& file, const std::string& path, const YAML::Node& n) {
+  Fields f(file, path, n);
+  PoseRange p;
+  p.x = ReadRange(f, "x", 1.0, true);
+  p.y = ReadRange(f, "y", 1.0, true);
+  p.yaw = ReadRange(f, "yaw_deg", common::kPi / 180.0, false);
+  return p;
+}
+
+common::PlanarPose ReadPose(const std::string& file, const std::string& path, const YAML::Node& n) {
+  const PoseRange r = ReadPoseRange(file, path, n);
+  if (r.x.min != r.x.max || r.y.min != r.y.max || r.yaw.min != r.yaw.max) {
+    throw ScenarioError(file, path, "a goal or waypoint is a fixed pose, not a range");
+  }
+  return {r.x.min, r.y.min, common::WrapAngle(r.yaw.min)};
+}
+
+void ReadDetector(Fields f, sim::SimulatedKeypointDetectorConfig* d) {
+  d->pixel_noise_px = f.NonNegative("pixel_noise_px", d->pixel_noise_px);
+  d->keypoint_miss_rate = f.Rate("keypoint_miss_rate", d->keypoint_miss_rate);
+  d->far_range_start_m = f.NonNegative("far_range_start_m", d->far_range_start_m);
+  d->keypoint_miss_rate_per_m = f.NonNegative("keypoint_miss_rate_per_m", d->keypoint_miss_rate_per_m);
+  d->far_pixel_noise_per_m = f.NonNegative("far_pixel_noise_per_m", d->far_pixel_noise_per_m);
+  d->instance_miss_rate = f.Rate("instance_miss_rate", d->instance_miss_rate);
+  d->class_confusion_rate = f.Rate("class_confusion_rate", d->class_confusion_rate);
+  d->false_instances_per_frame = f.NonNegative("false_instances_per_frame", d->false_instances_per_frame);
+  d->visibility_depth_tolerance_m = f.Positive("visibility_depth_tolerance_m", d->visibility_depth_tolerance_m);
+  f.Optional("min_visible_keypoints", &d->min_visible_keypoints);
+  if (d->min_visible_keypoints < 3) f.Fail(f.Path("min_visible_keypoints"), "must be >= 3 (a pose needs 3 points)");
+}
+
+void ReadPerception(Fields f, perception::KeypointPoseEstimatorConfig* e, perception::TrackerConfig* t) {
+  if (f.Has("registration")) {
+    Fields r(f.file(), f.Path("registration"), f.Node("registration"));
+    e->registration.noise_bound_m = r.Positive("noise_bound_m", e->registration.noise_bound_m);
+    r.Optional("min_inliers", &e->registration.min_inliers);
+    if (e->registration.min_inliers < 3) r.Fail(r.Path("min_inliers"), "must be >= 3");
+  }
+  if (f.Has("lifting")) {
+    Fields l(f.file(), f.Path("lifting"), f.Node("lifting"));
+    l.Optional("window_radius_px", &e->lifting.window_radius_px);
+    if (e->lifting.window_radius_px < 0) l.Fail(l.Path("window_radius_px"), "must be >= 0");
+    e->lifting.min_depth_m = l.NonNegative("min_depth_m", e->lifting.min_depth_m);
+    e->lifting.max_depth_m = l.Positive("max_depth_m", e->lifting.max_depth_m);
+  }
+  e->min_keypoint_score = f.Rate("min_keypoint_score", e->min_keypoint_score);
+  if (f.Has("tracker")) {
+    Fields k(f.file(), f.Path("tracker"), f.Node("tracker"));
+    t->max_speed_mps = k.Positive("max_speed_mps", t->max_speed_mps);
+    t->gate_base_m = k.Positive("gate_base_m", t->gate_base_m);
+    t->birth_min_score = k.Rate("birth_min_score", t->birth_min_score);
+    k.Optional("confirm_hits", &t->confirm_hits);
+    k.Optional("max_missed_frames", &t->max_missed_frames);
+    if (t->confirm_hits < 1) k.Fail(k.Path("confirm_hits"), "must be >= 1");
+    if (t->max_missed_frames < 0) k.Fail(k.Path("max_missed_frames"), "must be >= 0");
+    t->accel_noise_mps2 = k.Positive("accel_noise_mps2", t->accel_noise_mps2);
+    t->yaw_accel_noise_radps2 = k.Positive("yaw_accel_noise_radps2", t->yaw_accel_noise_radps2);
+    t->meas_sigma_xy_m = k.Positive("meas_sigma_xy_m", t->meas_sigma_xy_m);
+    t->meas_sigma_yaw_rad = k.Positive("meas_sigma_yaw_rad", t->meas_sigma_yaw_rad);
+  }
+}
+
+void ReadCamera(Fields f, CameraConfig* c) {
+  f.Optional("name", &c->name);
+  f.Optional("width", &c->width);
+  f.Optional("height", &c->height);
+  if (c->width < 16 || c->height < 16 || c->width > 4096 || c->height > 4096) {
+    f.Fail(f.Path("width/height"), "must be within 16..4096 pixels");
+  }
+  c->rate_hz = f.Positive("rate_hz", c->rate_hz);
+  c->latency_s = f.NonNegative("latency_s", c->latency_s);
+  std::string noise = "tof";
+  f.Optional("depth_noise", &noise);
+  try {
+    c->depth_noise.kind = sim::ParseDepthNoiseKind(noise);
+  } catch (const std::invalid_argument& e) {
+    f.Fail(f.Path("depth_noise"), e.what());
+  }
+}
+
+}  // namespace
+
+ScenarioConfig LoadScenario(const std::string& path) {
+  ScenarioConfig c;
+  c.file = path;
+  if (!fs::is_regular_file(path)) throw ScenarioError(path, "file", "does not exist or is not a file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw ScenarioError(path, "(top level)", "file is empty");
+  const fs::path dir = fs::path(path).parent_path();
+  Fields f(path, "", root);
+  c.name = f.Required<std::string>("name");
+  f.Optional("description", &c.description);
+  c.scene_file = (dir / f.Required<std::string>("scene")).lexically_normal().string();
+  if (!fs::is_regular_file(c.scene_file)) f.Fail("scene", "no such file: " + c.scene_file);
+  std::string models = "../models";
+  if (f.Has("models_dir")) {
+    c.models_dir = (dir / f.Required<std::string>("models_dir")).lexically_normal().string();
+  } else {
+    c.models_dir = (fs::path(c.scene_file).parent_path() / models).lexically_normal().string();
+  }
+  c.duration_s = f.Positive("duration_s", c.duration_s);
+  f.Optional("seeds", &c.seeds);
+  c.ci_seeds = c.seeds;
+  f.Optional("ci_seeds", &c.ci_seeds);
+  if (c.seeds < 1) f.Fail("seeds", "must be >= 1");
+  if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..seeds");
+
+  if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera")), &c.camera);
+  if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector")), &c.detector);
+  if (f.Has("perception")) ReadPerception(Fields(path, "perception", f.Node("perception")), &c.estimator, &c.tracker);
+
+  if (f.Has("control")) {
+    Fields k(path, "control", f.Node("control"));
+    c.control.rate_hz = k.Positive("rate_hz", c.control.rate_hz);
+    k.Optional("controller", &c.control.controller);
+    if (k.Has("params")) {
+      const YAML::Node p = k.Node("params");
+      if (!p.IsMap()) k.Fail("control.params", "expected a mapping of parameter -> number");
+      for (const auto& kv : p) {
+        const std::string key = kv.first.as<std::string>();
+        try {
+          c.control.params[key] = kv.second.as<double>();
+        } catch (const YAML::Exception&) {
+          k.Fail("control.params." + key, "expected a number");
+        }
+      }
+    }
+    try {  // the controller validates its own name and parameters
+      control::MakePlanarController(c.control.controller, c.control.params);
+    } catch (const control::ControllerConfigError& e) {
+      k.Fail(e.field == "name" ? "control.controller" : "control.params." + e.field, e.what());
+    }
+  }
+
+  if (f.Has("scoring")) {
+    Fields s(path, "scoring", f.Node("scoring"));
+    c.scoring.success_position_tolerance_m = s.Positive("success_position_tolerance_m", c.scoring.success_position_tolerance_m);
+    double yaw_deg = common::RadToDeg(c.scoring.success_yaw_tolerance_rad);
+    c.scoring.success_yaw_tolerance_rad = common::DegToRad(s.Positive("success_yaw_tolerance_deg", yaw_deg));
+    c.scoring.settle_s = s.Positive("settle_s", c.scoring.settle_s);
+  }
+
+  std::set<std::string> names;
+  auto claim = [&](const std::string& field, const std::string& n) {
+    if (n.empty() || n.find('/') != std::string::npos) f.Fail(field, "name must be non-empty without '/'");
+    if (!names.insert(n).second) f.Fail(field, "duplicate name '" + n + "'");
+  };
+  if (f.Has("static_objects")) {
+    const YAML::Node list = f.Node("static_objects");
+    if (!list.IsSequence()) f.Fail("static_objects", "expected a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string p = "static_objects[" + std::to_string(i) + "]";
+      Fields o(path, p, list[i]);
+      StaticObjectConfig s;
+      s.name = o.Required<std::string>("name");
+      claim(p + ".name", s.name);
+      s.model = o.Required<std::string>("model");
+      ResolveModelFile(c, s.model, p + ".model");
+      if (!o.Has("pose")) o.Fail(p + ".pose", "required field missing");
+      s.pose = ReadPoseRange(path, p + ".pose", o.Node("pose"));
+      c.static_objects.push_back(s);
+    }
+  }
+  if (!f.Has("robots")) f.Fail("robots", "required field missing");
+  const YAML::Node robots = f.Node("robots");
+  if (!robots.IsSequence() || robots.size() == 0) f.Fail("robots", "expected a non-empty list");
+  for (size_t i = 0; i < robots.size(); ++i) {
+    const std::string p = "robots[" + std::to_string(i) + "]";
+    Fields o(path, p, robots[i]);
+    RobotConfig r;
+    r.name = o.Required<std::string>("name");
+    claim(p + ".name", r.name);
+    r.model = o.Required<std::string>("model");
+    ResolveModelFile(c, r.model, p + ".model");
+    if (o.Has("carries")) {
+      Fields k(path, p + ".carries", o.Node("carries"));
+      r.carried_name = k.Required<std::string>("name");
+      claim(p + ".carries.name", r.carried_name);
+      r.carried_model = k.Required<std::string>("model");
+      ResolveModelFile(c, r.carried_model, p + ".carries.model");
+    }
+    if (!o.Has("start")) o.Fail(p + ".start", "required field missing");
+    r.start = ReadPoseRange(path, p + ".start", o.Node("start"));
+    if (o.Has("goal")) r.goal = ReadPose(path, p + ".goal", o.Node("goal"));
+    if (o.Has("path")) {
+      const YAML::Node wps = o.Node("path");
+      if (!wps.IsSequence() || wps.size() == 0) o.Fail(p + ".path", "expected a non-empty list of poses");
+      for (size_t w = 0; w < wps.size(); ++w) {
+        r.path.push_back({ReadPose(path, p + ".path[" + std::to_string(w) + "]", wps[w])});
+      }
+    }
+    if (r.goal.has_value() == !r.path.empty()) o.Fail(p, "needs exactly one of `goal` (closed loop) or `path` (scripted)");
+    r.path_speed_mps = o.Positive("path_speed_mps", r.path_speed_mps);
+    r.path_yaw_rate_radps = o.Positive("path_yaw_rate_radps", r.path_yaw_rate_radps);
+    if (o.Has("motor")) {
+      Fields m(path, p + ".motor", o.Node("motor"));
+      r.motor.time_constant_s = m.Positive("time_constant_s", r.motor.time_constant_s);
+      r.motor.max_wheel_speed_radps = m.Positive("max_wheel_speed_radps", r.motor.max_wheel_speed_radps);
+    }
+    c.robots.push_back(r);
+  }
+
+  if (!f.Has("criteria")) f.Fail("criteria", "required field missing: a scenario without pass criteria checks nothing");
+  const YAML::Node crit = f.Node("criteria");
+  if (!crit.IsSequence() || crit.size() == 0) f.Fail("criteria", "expected a non-empty list");
+  for (size_t i = 0; i < crit.size(); ++i) {
+    const std::string p = "criteria[" + std::to_string(i) + "]";
+    Fields k(path, p, crit[i]);
+    CriterionConfig cc;
+    cc.metric = k.Required<std::string>("metric");
+    cc.op = k.Required<std::string>("op");
+    if (cc.op != "<=" && cc.op != ">=") k.Fail(p + ".op", "expected \"<=\" or \">=\", got \"" + cc.op + "\"");
+    cc.threshold = k.Required<double>("threshold");
+    k.Optional("reference", &cc.reference);
+    c.criteria.push_back(cc);
+  }
+  return c;
+}
+
+std::string ResolveModelFile(const ScenarioConfig& c, const std::string& model, const std::string& field) {
+  for (const char* sub : {"furniture", "robots"}) {
+    const fs::path p = fs::path(c.models_dir) / sub / (model + ".xml");
+    if (fs::is_regular_file(p)) return p.string();
+  }
+  throw ScenarioError(c.file, field, "unknown model '" + model + "' (no " + model + ".xml in " + c.models_dir +
+                                         "/furniture or /robots)");
+}
+
+}  // namespace scenarios

@@ -1,0 +1,48 @@
+// Depth sensor error models applied to the renderer's exact depth, seeded per frame.
+// Time-of-flight (Kinect v2-like): noise growing linearly with range, a working range, random
+// dropouts and mixed ("flying") pixels at depth edges. Active stereo (RealSense D435-like): error
+// growing with distance squared (sigma_z = z^2 * sigma_disparity / (f * baseline)), invalid pixels
+// at depth edges (occlusion shadow) and outside the working range.
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace sim {
+
+struct TimeOfFlightDepthConfig {
+  double min_range_m = 0.5;      // Kinect v2: 0.5 - 4.5 m
+  double max_range_m = 4.5;
+  double sigma_base_m = 0.0015;  // sigma(z) = base + per_m * z
+  double sigma_per_m = 0.0015;
+  double dropout_rate = 0.002;   // random invalid pixels
+  double edge_jump_m = 0.10;     // a neighbour this much farther marks a depth edge
+  double flying_pixel_rate = 0.5;  // share of edge pixels that take a mix of both depths
+};
+
+struct ActiveStereoDepthConfig {
+  double min_range_m = 0.3;  // D435: about 0.3 - 10 m
+  double max_range_m = 10.0;
+  double baseline_m = 0.050;
+  double sigma_disparity_px = 0.08;
+  double edge_jump_m = 0.10;
+  int edge_invalid_px = 2;  // invalid band on the far side of each edge
+  double dropout_rate = 0.005;
+};
+
+enum class DepthNoiseKind { kNone, kTimeOfFlight, kActiveStereo };
+DepthNoiseKind ParseDepthNoiseKind(const std::string& name);  // "none" | "tof" | "active_stereo"
+
+struct DepthNoiseConfig {
+  DepthNoiseKind kind = DepthNoiseKind::kTimeOfFlight;
+  TimeOfFlightDepthConfig tof;
+  ActiveStereoDepthConfig stereo;
+};
+
+// Returns the noisy depth (CV_32FC1, 0 = invalid). `focal_px` is the depth camera's focal length.
+// Deterministic for a given seed.
+cv::Mat ApplyDepthNoise(const cv::Mat& depth_exact, const DepthNoiseConfig& config, double focal_px,
+                        uint64_t seed);
+
+}  // namespace sim

@@ -1,0 +1,49 @@
+// Builds one MJCF document from a room (scenes/*.xml) and model files (models/**/*.xml): static
+// furniture becomes mocap bodies (posed per seed without recompiling), each robot gets planar joints
+// (x, y, yaw) driven by velocity actuators and may carry one piece of furniture rigidly (the Tripous
+// attachment of the reference, Sec. IV). Model contract: models/README.md.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+// Bad scene or model input: names the file and the element/field that is wrong.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, std::string field, const std::string& what)
+      : std::runtime_error(file + ": " + field + ": " + what), file_(std::move(file)), field_(std::move(field)) {}
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_, field_;
+};
+
+struct StaticObjectSpec {
+  std::string name;        // instance name, unique in the scene
+  std::string model_file;  // path to the model's MJCF
+};
+
+struct RobotSpec {
+  std::string name;
+  std::string model_file;
+  std::string carried_name;        // instance name of the carried furniture; empty: none
+  std::string carried_model_file;  // its MJCF
+  double translational_gain = 400.0;  // N per (m/s): velocity actuator gain on the x/y joints
+  double rotational_gain = 40.0;      // N m per (rad/s) on the yaw joint
+};
+
+struct SceneSpec {
+  std::string scene_file;  // the room
+  std::vector<StaticObjectSpec> static_objects;
+  std::vector<RobotSpec> robots;
+};
+
+// Returns the composed MJCF text. Throws SceneError when a file is missing, is not MJCF, or breaks
+// the model contract (exactly one top-level body named as the model).
+std::string ComposeScene(const SceneSpec& spec);
+
+}  // namespace sim

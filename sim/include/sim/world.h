@@ -1,0 +1,83 @@
+// The simulated world: a compiled MuJoCo model (read-only, compiled once per scenario) and its
+// mutable state, following MuJoCo's own mjModel / mjData split. Poses are set per seed without
+// recompiling: static furniture is mocap, robots have planar joints (see scene_composer.h).
+// Ground truth lives here and is read only by sim/ and the scorers.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/planar_pose.h"
+#include "perception/types.h"
+#include "sim/scene_composer.h"
+
+namespace sim {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Compiles MJCF text. `label` names the source in errors. Throws SceneError with MuJoCo's message.
+ModelPtr CompileMjcf(const std::string& xml, const std::string& label);
+
+class World {
+ public:
+  explicit World(const SceneSpec& spec);
+
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  double time() const { return data_->time; }
+  double timestep() const { return model_->opt.timestep; }
+
+  // Back to the model's initial state (time 0, zero velocities), then forward kinematics.
+  void Reset();
+  void SetStaticPose(const std::string& instance, const common::PlanarPose& pose);
+  void SetRobotPose(const std::string& robot, const common::PlanarPose& pose);
+  // Recomputes derived quantities (positions, camera poses) after poses were set.
+  void Forward();
+  // One physics step. Returns the instability, if MuJoCo reported one (bad qpos/qvel/qacc, a full
+  // contact buffer): MuJoCo would otherwise reset itself silently and the run would look fine.
+  std::optional<std::string> Step();
+
+  // Ground truth.
+  int BodyId(const std::string& name) const;  // throws SceneError when absent
+  Eigen::Isometry3d BodyPose(int body) const;
+  common::PlanarPose BodyPlanarPose(int body) const;
+  // Root instance body of every body (the child of the world it hangs under, or the carried
+  // furniture itself when carried by a robot), for segmentation -> instance.
+  int InstanceOfBody(int body) const { return instance_of_body_[body]; }
+
+  // Keypoint sites (named "<instance>/kp_*") of an instance, in file order, and the class's
+  // benchmark keypoint set in the object frame.
+  std::vector<int> KeypointSites(const std::string& instance) const;
+  perception::KeypointModel KeypointModelOf(const std::string& instance, const std::string& class_name) const;
+  Eigen::Vector3d SitePosition(int site) const;
+
+  // Robot joint and actuator indices (x, y, yaw).
+  struct RobotHandles {
+    int qpos_adr[3];
+    int dof_adr[3];
+    int actuator[3];
+    int body;
+  };
+  RobotHandles Robot(const std::string& name) const;
+
+ private:
+  std::string label_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::vector<int> instance_of_body_;
+};
+
+}  // namespace sim

@@ -1,0 +1,156 @@
+#include "sim/world.h"
+
+#include <array>
+#include <cstring>
+
+namespace sim {
+
+ModelPtr CompileMjcf(const std::string& xml, const std::string& label) {
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  const char* name = "composed_scene.xml";
+  if (mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size())) != 0) {
+    throw SceneError(label, "scene", "MuJoCo VFS refused the composed scene");
+  }
+  const int idx = mj_findFileVFS(&vfs, name);
+  std::memcpy(vfs.filedata[idx], xml.data(), xml.size());
+  std::array<char, 1024> err{};
+  mjModel* m = mj_loadXML(name, &vfs, err.data(), static_cast<int>(err.size()));
+  mj_deleteVFS(&vfs);
+  if (!m) throw SceneError(label, "MJCF", std::string("MuJoCo cannot compile it: ") + err.data());
+  if (err[0] != '\0') {
+    std::string w = err.data();
+    mj_deleteModel(m);
+    throw SceneError(label, "MJCF", "MuJoCo compiled it with a warning: " + w);
+  }
+  return ModelPtr(m);
+}
+
+World::World(const SceneSpec& spec) : label_(spec.scene_file) {
+  model_ = CompileMjcf(ComposeScene(spec), spec.scene_file);
+  data_ = DataPtr(mj_makeData(model_.get()));
+  instance_of_body_.resize(model_->nbody, -1);
+  std::vector<bool> is_robot(model_->nbody, false);
+  for (const auto& r : spec.robots) is_robot[BodyId(r.name)] = true;
+  for (int b = 1; b < model_->nbody; ++b) {
+    const int parent = model_->body_parentid[b];
+    if (parent == 0) {
+      instance_of_body_[b] = b;
+    } else if (is_robot[parent] && model_->body_parentid[parent] == 0) {
+      instance_of_body_[b] = b;  // carried furniture is its own instance, not part of the robot
+    } else {
+      instance_of_body_[b] = instance_of_body_[parent];
+    }
+  }
+  Reset();
+}
+
+void World::Reset() {
+  mj_resetData(model_.get(), data_.get());
+  mj_forward(model_.get(), data_.get());
+}
+
+void World::Forward() { mj_forward(model_.get(), data_.get()); }
+
+int World::BodyId(const std::string& name) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_BODY, name.c_str());
+  if (id < 0) throw SceneError(label_, "body", "no body named '" + name + "'");
+  return id;
+}
+
+void World::SetStaticPose(const std::string& instance, const common::PlanarPose& pose) {
+  const int b = BodyId(instance);
+  const int mocap = model_->body_mocapid[b];
+  if (mocap < 0) throw SceneError(label_, instance, "is not static (mocap) furniture");
+  data_->mocap_pos[3 * mocap + 0] = pose.x;
+  data_->mocap_pos[3 * mocap + 1] = pose.y;
+  data_->mocap_pos[3 * mocap + 2] = 0.0;
+  data_->mocap_quat[4 * mocap + 0] = std::cos(pose.yaw / 2);
+  data_->mocap_quat[4 * mocap + 1] = 0.0;
+  data_->mocap_quat[4 * mocap + 2] = 0.0;
+  data_->mocap_quat[4 * mocap + 3] = std::sin(pose.yaw / 2);
+}
+
+World::RobotHandles World::Robot(const std::string& name) const {
+  RobotHandles h{};
+  h.body = BodyId(name);
+  const char* axes[3] = {"x", "y", "yaw"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string jn = name + "/" + axes[i];
+    const int j = mj_name2id(model_.get(), mjOBJ_JOINT, jn.c_str());
+    const std::string an = name + "/v" + axes[i];
+    const int a = mj_name2id(model_.get(), mjOBJ_ACTUATOR, an.c_str());
+    if (j < 0 || a < 0) throw SceneError(label_, name, "is not a robot (no planar joint " + jn + ")");
+    h.qpos_adr[i] = model_->jnt_qposadr[j];
+    h.dof_adr[i] = model_->jnt_dofadr[j];
+    h.actuator[i] = a;
+  }
+  return h;
+}
+
+void World::SetRobotPose(const std::string& robot, const common::PlanarPose& pose) {
+  const RobotHandles h = Robot(robot);
+  const double q[3] = {pose.x, pose.y, pose.yaw};
+  for (int i = 0; i < 3; ++i) {
+    data_->qpos[h.qpos_adr[i]] = q[i];
+    data_->qvel[h.dof_adr[i]] = 0.0;
+  }
+}
+
+std::optional<std::string> World::Step() {
+  mj_step(model_.get(), data_.get());
+  static const std::pair<int, const char*> kFatal[] = {
+      {mjWARN_BADQPOS, "bad qpos (NaN or huge)"}, {mjWARN_BADQVEL, "bad qvel (NaN or huge)"},
+      {mjWARN_BADQACC, "bad qacc (MuJoCo auto-reset)"}, {mjWARN_BADCTRL, "bad ctrl"},
+      {mjWARN_CONTACTFULL, "contact buffer full"}, {mjWARN_CNSTRFULL, "constraint buffer full"}};
+  for (const auto& [w, what] : kFatal) {
+    if (data_->warning[w].number > 0) {
+      return std::string("physics instability at t=") + std::to_string(data_->time) + " s: " + what;
+    }
+  }
+  return std::nullopt;
+}
+
+Eigen::Isometry3d World::BodyPose(int body) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  const mjtNum* p = data_->xpos + 3 * body;
+  const mjtNum* R = data_->xmat + 9 * body;
+  X.translation() << p[0], p[1], p[2];
+  X.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+  return X;
+}
+
+common::PlanarPose World::BodyPlanarPose(int body) const {
+  const mjtNum* p = data_->xpos + 3 * body;
+  const mjtNum* R = data_->xmat + 9 * body;
+  return {p[0], p[1], common::WrapAngle(std::atan2(R[3], R[0]))};
+}
+
+std::vector<int> World::KeypointSites(const std::string& instance) const {
+  const std::string prefix = instance + "/kp_";
+  std::vector<int> sites;
+  for (int s = 0; s < model_->nsite; ++s) {
+    const char* n = mj_id2name(model_.get(), mjOBJ_SITE, s);
+    if (n && std::strncmp(n, prefix.c_str(), prefix.size()) == 0) sites.push_back(s);
+  }
+  return sites;  // site ids follow file order, which is the keypoint id order
+}
+
+perception::KeypointModel World::KeypointModelOf(const std::string& instance, const std::string& class_name) const {
+  perception::KeypointModel km;
+  km.class_name = class_name;
+  const int body = BodyId(instance);
+  const Eigen::Isometry3d X_object_world = BodyPose(body).inverse();
+  for (int s : KeypointSites(instance)) {
+    km.keypoint_names.push_back(mj_id2name(model_.get(), mjOBJ_SITE, s) + instance.size() + 1);
+    km.points_object.push_back(X_object_world * SitePosition(s));
+  }
+  return km;
+}
+
+Eigen::Vector3d World::SitePosition(int site) const {
+  const mjtNum* p = data_->site_xpos + 3 * site;
+  return {p[0], p[1], p[2]};
+}
+
+}  // namespace sim

@@ -1,0 +1,10 @@
+# Unit tests of the control library; the "control." prefix lets `ctest -R control` select them.
+foreach(test_name
+    translate_then_rotate_test
+    proportional_holonomic_test
+    omni_wheel_kinematics_test
+    planar_controller_factory_test)
+  add_executable(${test_name} ${test_name}.cc)
+  target_link_libraries(${test_name} PRIVATE testbed::control GTest::gtest_main testbed_warnings)
+  gtest_discover_tests(${test_name} TEST_PREFIX "control.")
+endforeach()
