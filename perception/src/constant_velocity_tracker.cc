@@ -1,24 +1,34 @@
 #include "perception/constant_velocity_tracker.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
 
-#include <Eigen/Cholesky>
-
 namespace perception {
 
 ConstantVelocityTracker::ConstantVelocityTracker(TrackerConfig config) : config_(config) {
+  const auto require = [](bool ok, const char* field, const char* expected, double got) {
+    if (!ok) {
+      throw std::invalid_argument(std::string("TrackerConfig.") + field + ": expected " + expected + ", got " +
+                                  std::to_string(got));
+    }
+  };
   const TrackerConfig& c = config_;
-  const bool positive = c.max_speed_mps >= 0.0 && c.gate_base_m > 0.0 && c.accel_noise_mps2 > 0.0 &&
-                        c.yaw_accel_noise_radps2 > 0.0 && c.meas_sigma_xy_m > 0.0 && c.meas_sigma_yaw_rad > 0.0 &&
-                        c.initial_velocity_sigma_mps > 0.0 && c.initial_yaw_rate_sigma_radps > 0.0;
-  if (!positive || c.confirm_hits < 1 || c.max_missed_frames < 0) {
-    throw std::invalid_argument(
-        "TrackerConfig: expected max_speed_mps >= 0, positive gate and sigmas, confirm_hits >= 1, "
-        "max_missed_frames >= 0");
-  }
+  require(c.max_speed_mps >= 0.0, "max_speed_mps", ">= 0", c.max_speed_mps);
+  require(c.gate_base_m > 0.0, "gate_base_m", "> 0", c.gate_base_m);
+  require(c.gate_max_m >= c.gate_base_m, "gate_max_m", ">= gate_base_m", c.gate_max_m);
+  require(c.yaw_gate_base_rad > 0.0, "yaw_gate_base_rad", "> 0", c.yaw_gate_base_rad);
+  require(c.max_yaw_rate_radps >= 0.0, "max_yaw_rate_radps", ">= 0", c.max_yaw_rate_radps);
+  require(c.confirm_hits >= 1, "confirm_hits", ">= 1", c.confirm_hits);
+  require(c.max_missed_frames >= 0, "max_missed_frames", ">= 0", c.max_missed_frames);
+  require(c.accel_noise_mps2 > 0.0, "accel_noise_mps2", "> 0", c.accel_noise_mps2);
+  require(c.yaw_accel_noise_radps2 > 0.0, "yaw_accel_noise_radps2", "> 0", c.yaw_accel_noise_radps2);
+  require(c.meas_sigma_xy_m > 0.0, "meas_sigma_xy_m", "> 0", c.meas_sigma_xy_m);
+  require(c.meas_sigma_yaw_rad > 0.0, "meas_sigma_yaw_rad", "> 0", c.meas_sigma_yaw_rad);
+  require(c.initial_velocity_sigma_mps > 0.0, "initial_velocity_sigma_mps", "> 0", c.initial_velocity_sigma_mps);
+  require(c.initial_yaw_rate_sigma_radps > 0.0, "initial_yaw_rate_sigma_radps", "> 0", c.initial_yaw_rate_sigma_radps);
 }
 
 void ConstantVelocityTracker::Reset() {
@@ -87,17 +97,28 @@ const std::vector<Track>& ConstantVelocityTracker::Update(double stamp,
     throw std::invalid_argument("ConstantVelocityTracker::Update: stamp " + std::to_string(stamp) +
                                 " s is earlier than the previous " + std::to_string(stamp_) + " s");
   }
+  for (const PoseMeasurement& m : measurements) {
+    if (!std::isfinite(m.pose.x) || !std::isfinite(m.pose.y) || !std::isfinite(m.pose.yaw)) {
+      throw std::invalid_argument("ConstantVelocityTracker::Update: non-finite pose in a '" + m.class_name +
+                                  "' measurement");
+    }
+  }
   const double dt = has_stamp_ ? stamp - stamp_ : 0.0;
   has_stamp_ = true;
   stamp_ = stamp;
   for (Filter& f : filters_) Predict(f, dt);
 
   // Greedy bipartite matching: globally shortest predicted-to-measured xy distance first. The gate grows
-  // with the time a track has gone unseen, at the fastest speed an object can move.
+  // with the time a track has gone unseen, at the fastest speed an object can move, up to gate_max_m.
+  // Matching within a class keeps a chair's track from jumping to the table it passes.
   std::vector<std::tuple<double, size_t, size_t>> pairs;  // (distance, track, measurement)
   for (size_t t = 0; t < tracks_.size(); ++t) {
-    const double gate = config_.gate_base_m + config_.max_speed_mps * (stamp - tracks_[t].last_update_stamp);
+    const double gate = std::min(config_.gate_max_m, config_.gate_base_m + config_.max_speed_mps *
+                                                                             (stamp - tracks_[t].last_update_stamp));
+    const double yaw_gate = config_.yaw_gate_base_rad + config_.max_yaw_rate_radps * (stamp - tracks_[t].last_update_stamp);
     for (size_t m = 0; m < measurements.size(); ++m) {
+      if (config_.class_aware_association && measurements[m].class_name != tracks_[t].class_name) continue;
+      if (std::abs(common::AngleDiff(measurements[m].pose.yaw, filters_[t].x(2))) > yaw_gate) continue;
       const double d = std::hypot(measurements[m].pose.x - filters_[t].x(0), measurements[m].pose.y - filters_[t].x(1));
       if (d <= gate) pairs.emplace_back(d, t, m);
     }

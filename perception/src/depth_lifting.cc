@@ -7,17 +7,24 @@
 
 namespace perception {
 
-std::optional<Eigen::Vector3d> LiftKeypoint(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
-                                            double u, double v, const DepthLiftingConfig& config) {
+void Validate(const DepthLiftingConfig& config) {
+  if (config.window_radius_px < 0) {
+    throw std::invalid_argument("DepthLiftingConfig.window_radius_px: expected >= 0, got " +
+                                std::to_string(config.window_radius_px));
+  }
+  if (!(config.min_depth_m >= 0.0) || !(config.max_depth_m > config.min_depth_m)) {
+    throw std::invalid_argument("DepthLiftingConfig.min_depth_m/max_depth_m: expected 0 <= min < max, got " +
+                                std::to_string(config.min_depth_m) + " and " + std::to_string(config.max_depth_m));
+  }
+}
+
+std::optional<Eigen::Vector3d> LiftKeypoint(const cv::Mat& depth, const CameraIntrinsics& intrinsics, double u,
+                                            double v, const DepthLiftingConfig& config) {
   if (depth.type() != CV_32FC1) {
     throw std::invalid_argument("LiftKeypoint: depth must be CV_32FC1 metres, got OpenCV type " +
                                 std::to_string(depth.type()));
   }
-  if (config.window_radius_px < 0 || !(config.min_depth_m > 0.0) ||
-      !(config.max_depth_m > config.min_depth_m)) {
-    throw std::invalid_argument(
-        "LiftKeypoint: config needs window_radius_px >= 0 and 0 < min_depth_m < max_depth_m");
-  }
+  Validate(config);
   if (!std::isfinite(u) || !std::isfinite(v)) return std::nullopt;
 
   // Window bounds stay in double until clipped, so a keypoint far off the image cannot overflow an int.

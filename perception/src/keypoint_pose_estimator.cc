@@ -1,5 +1,7 @@
 #include "perception/keypoint_pose_estimator.h"
 
+#include <cmath>
+
 #include <limits>
 #include <stdexcept>
 
@@ -7,11 +9,17 @@ namespace perception {
 
 KeypointPoseEstimator::KeypointPoseEstimator(std::vector<KeypointModel> models, KeypointPoseEstimatorConfig config)
     : config_(config) {
+  Validate(config_.lifting);
+  Validate(config_.registration);
+  if (!(config_.min_keypoint_score >= 0.0 && config_.min_keypoint_score <= 1.0)) {
+    throw std::invalid_argument("KeypointPoseEstimatorConfig.min_keypoint_score: expected [0, 1], got " +
+                                std::to_string(config_.min_keypoint_score));
+  }
   for (KeypointModel& model : models) {
     if (model.class_name.empty()) throw std::invalid_argument("KeypointModel: class_name is empty");
     if (!model.keypoint_names.empty() && model.keypoint_names.size() != model.points_object.size()) {
-      throw std::invalid_argument("KeypointModel '" + model.class_name + "': " +
-                                  std::to_string(model.keypoint_names.size()) + " keypoint names but " +
+      throw std::invalid_argument("KeypointModel '" + model.class_name +
+                                  "': " + std::to_string(model.keypoint_names.size()) + " keypoint names but " +
                                   std::to_string(model.points_object.size()) + " points");
     }
     if (model.points_object.size() > 64) {
@@ -31,10 +39,10 @@ std::vector<ObjectPoseEstimate> KeypointPoseEstimator::Estimate(const RgbdFrame&
                                                                 StageTimer* timer) const {
   const CameraIntrinsics& K = calibration.intrinsics;
   if (frame.depth.type() != CV_32FC1 || frame.depth.cols != K.width || frame.depth.rows != K.height) {
-    throw std::invalid_argument("KeypointPoseEstimator: depth must be CV_32FC1 of " + std::to_string(K.width) +
-                                "x" + std::to_string(K.height) + " (the calibrated size), got type " +
-                                std::to_string(frame.depth.type()) + " of " + std::to_string(frame.depth.cols) +
-                                "x" + std::to_string(frame.depth.rows));
+    throw std::invalid_argument("KeypointPoseEstimator: depth must be CV_32FC1 of " + std::to_string(K.width) + "x" +
+                                std::to_string(K.height) + " (the calibrated size), got type " +
+                                std::to_string(frame.depth.type()) + " of " + std::to_string(frame.depth.cols) + "x" +
+                                std::to_string(frame.depth.rows));
   }
 
   struct Candidate {
@@ -76,6 +84,8 @@ std::vector<ObjectPoseEstimate> KeypointPoseEstimator::Estimate(const RgbdFrame&
     const RegistrationResult reg =
         RegisterWithCorrespondences(c.model->points_object, c.points_world, config_.registration);
     if (reg.status != RegistrationStatus::kOk) continue;
+    const double cos_tilt = reg.X_target_source.linear()(2, 2);
+    if (cos_tilt < std::cos(config_.max_tilt_rad)) continue;
     ObjectPoseEstimate& e = estimates.emplace_back();
     e.class_name = c.detection->class_name;
     e.score = c.detection->score;

@@ -1,14 +1,13 @@
 #include "perception/robust_keypoint_registration.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <bitset>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
 
 namespace perception {
 namespace {
@@ -145,16 +144,75 @@ Eigen::Isometry3d GncTls(const std::vector<Eigen::Vector3d>& s, const std::vecto
   return X;
 }
 
+struct Hypothesis {
+  RegistrationStatus status = RegistrationStatus::kTooFewInliers;
+  std::string message;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  std::vector<int> inliers;
+  double tls_cost = std::numeric_limits<double>::infinity();  // over all valid points
+  bool gnc_kept_all = true;                                   // false when GNC-TLS rejected members of the consensus
+};
+
+// GNC-TLS on one consistent set, then inliers over all valid points (a point kept out of the clique by a
+// tied outlier comes back) and a least-squares refit on them.
+Hypothesis FitConsensus(const std::vector<Eigen::Vector3d>& s, const std::vector<Eigen::Vector3d>& t,
+                        const std::vector<int>& valid, const std::vector<int>& consensus,
+                        const RegistrationConfig& config) {
+  Hypothesis h;
+  if (IsCollinear(s, consensus) || IsCollinear(t, consensus)) {
+    h.status = RegistrationStatus::kDegenerate;
+    h.message = "consistent points are collinear";
+    return h;
+  }
+  const double c2 = config.noise_bound_m * config.noise_bound_m;
+  // A clique can still hold a point that agrees pairwise with all others but not with one motion.
+  h.X = GncTls(s, t, consensus, config);
+  const std::vector<double> r2 = SquaredResiduals(h.X, s, t, consensus);
+  h.gnc_kept_all = std::all_of(r2.begin(), r2.end(), [&](double e) { return e <= c2; });
+  for (int i : valid) {
+    if ((t[i] - h.X * s[i]).squaredNorm() <= c2) h.inliers.push_back(i);
+  }
+  if (static_cast<int>(h.inliers.size()) < config.min_inliers) {
+    h.message = std::to_string(h.inliers.size()) + " inliers after GNC-TLS, need " + std::to_string(config.min_inliers);
+    return h;
+  }
+  if (IsCollinear(s, h.inliers) || IsCollinear(t, h.inliers)) {
+    h.status = RegistrationStatus::kDegenerate;
+    h.message = "inliers are collinear";
+    return h;
+  }
+  h.X = WeightedRigidFit(s, t, h.inliers, std::vector<double>(h.inliers.size(), 1.0));
+  h.tls_cost = 0.0;
+  for (int i : valid) h.tls_cost += std::min((t[i] - h.X * s[i]).squaredNorm(), c2);
+  h.status = RegistrationStatus::kOk;
+  return h;
+}
+
 }  // namespace
 
 const char* ToString(RegistrationStatus status) {
   switch (status) {
-    case RegistrationStatus::kOk: return "ok";
-    case RegistrationStatus::kTooFewPoints: return "too_few_points";
-    case RegistrationStatus::kTooFewInliers: return "too_few_inliers";
-    case RegistrationStatus::kDegenerate: return "degenerate";
+    case RegistrationStatus::kOk:
+      return "ok";
+    case RegistrationStatus::kTooFewPoints:
+      return "too_few_points";
+    case RegistrationStatus::kTooFewInliers:
+      return "too_few_inliers";
+    case RegistrationStatus::kDegenerate:
+      return "degenerate";
   }
   return "unknown";
+}
+
+void Validate(const RegistrationConfig& config) {
+  const auto fail = [](const std::string& field, const std::string& expected, double got) {
+    throw std::invalid_argument("RegistrationConfig." + field + ": expected " + expected + ", got " +
+                                std::to_string(got));
+  };
+  if (!(config.noise_bound_m > 0.0)) fail("noise_bound_m", "> 0", config.noise_bound_m);
+  if (config.min_inliers < 3) fail("min_inliers", ">= 3 (a rigid transform needs 3 points)", config.min_inliers);
+  if (config.max_gnc_iterations < 0) fail("max_gnc_iterations", ">= 0", config.max_gnc_iterations);
+  if (!(config.gnc_factor > 1.0)) fail("gnc_factor", "> 1", config.gnc_factor);
 }
 
 RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d>& source,
@@ -168,12 +226,7 @@ RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d
     throw std::invalid_argument("RegisterWithCorrespondences: at most 64 correspondences, got " +
                                 std::to_string(source.size()));
   }
-  if (!(config.noise_bound_m > 0.0) || config.min_inliers < 3 || config.max_gnc_iterations < 0 ||
-      !(config.gnc_factor > 1.0)) {
-    throw std::invalid_argument(
-        "RegistrationConfig: expected noise_bound_m > 0, min_inliers >= 3, max_gnc_iterations >= 0, "
-        "gnc_factor > 1");
-  }
+  Validate(config);
 
   RegistrationResult result;
   std::vector<int> valid;
@@ -182,8 +235,8 @@ RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d
   }
   if (static_cast<int>(valid.size()) < config.min_inliers) {
     result.status = RegistrationStatus::kTooFewPoints;
-    result.message = std::to_string(valid.size()) + " valid correspondences, need " +
-                     std::to_string(config.min_inliers);
+    result.message =
+        std::to_string(valid.size()) + " valid correspondences, need " + std::to_string(config.min_inliers);
     return result;
   }
 
@@ -209,54 +262,16 @@ RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d
     return result;
   }
 
-  const double c2 = config.noise_bound_m * config.noise_bound_m;
-  const auto within_bound = [&](const Eigen::Isometry3d& X) {
-    std::vector<int> inliers;
-    for (int i : valid) {
-      if ((target[i] - X * source[i]).squaredNorm() <= c2) inliers.push_back(i);
-    }
-    return inliers;
-  };
-  const auto enough = [&](const std::vector<int>& idx) {
-    return static_cast<int>(idx.size()) >= config.min_inliers && !IsCollinear(source, idx) &&
-           !IsCollinear(target, idx);
-  };
-
-  // Each hypothesis is a consistent set; the one with the lowest truncated-least-squares cost over all
-  // valid points wins. Returns false when GNC-TLS rejected members of the set.
-  double best_cost = std::numeric_limits<double>::infinity();
-  const auto evaluate = [&](const std::vector<int>& consensus) {
-    if (IsCollinear(source, consensus) || IsCollinear(target, consensus)) {
-      result.status = RegistrationStatus::kDegenerate;
-      result.message = "consistent points are collinear";
-      return true;
-    }
-    // A clique can still hold a point that agrees pairwise with all others but not with one motion.
-    Eigen::Isometry3d X = GncTls(source, target, consensus, config);
-    const std::vector<double> r2 = SquaredResiduals(X, source, target, consensus);
-    const bool kept_all = std::all_of(r2.begin(), r2.end(), [&](double e) { return e <= c2; });
-    // Re-collecting over all valid points brings back inliers that a tied outlier kept out of the clique.
-    std::vector<int> inliers = within_bound(X);
-    for (int it = 0; it < 10 && enough(inliers); ++it) {
-      X = WeightedRigidFit(source, target, inliers, std::vector<double>(inliers.size(), 1.0));
-      std::vector<int> next = within_bound(X);
-      if (next == inliers) break;
-      inliers = std::move(next);
-    }
-    if (!enough(inliers)) {  // only reported if no hypothesis succeeds
-      const bool too_few = static_cast<int>(inliers.size()) < config.min_inliers;
-      result.status = too_few ? RegistrationStatus::kTooFewInliers : RegistrationStatus::kDegenerate;
-      result.message = too_few ? std::to_string(inliers.size()) + " inliers after GNC-TLS, need " +
-                                     std::to_string(config.min_inliers)
-                               : "inliers are collinear";
-      return kept_all;
-    }
-    double cost = 0.0;
-    for (int i : valid) cost += std::min((target[i] - X * source[i]).squaredNorm(), c2);
-    if (cost < best_cost) {
-      best_cost = cost;
-      result.inliers = std::move(inliers);
-    }
+  // Each consistent set is a hypothesis; the lowest truncated-least-squares cost wins. Without a success,
+  // the last failure is reported.
+  Hypothesis best;
+  const auto consider = [&](const std::vector<int>& consensus) {
+    Hypothesis h = FitConsensus(source, target, valid, consensus, config);
+    const bool kept_all = h.gnc_kept_all;
+    const bool better = h.status == RegistrationStatus::kOk
+                            ? best.status != RegistrationStatus::kOk || h.tls_cost < best.tls_cost
+                            : best.status != RegistrationStatus::kOk;
+    if (better) best = std::move(h);
     return kept_all;
   };
   for (const Mask clique : cliques) {
@@ -264,25 +279,24 @@ RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d
     for (int a = 0; a < n; ++a) {
       if (clique & Bit(a)) consensus.push_back(valid[a]);
     }
-    if (evaluate(consensus) || static_cast<int>(consensus.size()) <= config.min_inliers) continue;
+    if (consider(consensus) || static_cast<int>(consensus.size()) <= config.min_inliers) continue;
     // GNC starts from least squares, so one outlier with leverage can lead it to a wrong local minimum
     // with fewer inliers; leaving each member out in turn gives a start without that outlier.
     for (size_t k = 0; k < consensus.size(); ++k) {
       std::vector<int> subset = consensus;
       subset.erase(subset.begin() + static_cast<std::ptrdiff_t>(k));
-      evaluate(subset);
+      consider(subset);
     }
   }
-  if (!std::isfinite(best_cost)) return result;
-  result.status = RegistrationStatus::kOk;
-  result.message.clear();
 
-  result.X_target_source =
-      WeightedRigidFit(source, target, result.inliers, std::vector<double>(result.inliers.size(), 1.0));
-  const std::vector<double> final_r2 = SquaredResiduals(result.X_target_source, source, target, result.inliers);
+  result.status = best.status;
+  result.message = best.message;
+  if (best.status != RegistrationStatus::kOk) return result;
+  result.X_target_source = best.X;
+  result.inliers = std::move(best.inliers);
   double sum = 0.0;
-  for (double e : final_r2) sum += e;
-  result.rms_residual_m = std::sqrt(sum / static_cast<double>(final_r2.size()));
+  for (double e : SquaredResiduals(result.X_target_source, source, target, result.inliers)) sum += e;
+  result.rms_residual_m = std::sqrt(sum / static_cast<double>(result.inliers.size()));
   return result;
 }
 

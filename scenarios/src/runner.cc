@@ -1,6 +1,8 @@
 #include "scenarios/runner.h"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <random>
 
@@ -53,6 +55,7 @@ struct ScenarioRunner::Impl {
     std::string class_name;  // of the carried furniture: the class its track must have
     TrackBinding binding;
     size_t waypoint = 0;
+    common::PlanarPose goal;      // this seed's goal (closed loop)
     bool estimate_valid = false;  // what control has received so far
     common::PlanarPose estimate;
   };
@@ -132,7 +135,10 @@ struct ScenarioRunner::Impl {
     for (int attempt = 0; attempt < 100; ++attempt) {
       world.Reset();
       for (const auto& o : config.static_objects) world.SetStaticPose(o.name, Sample(o.pose, rng));
-      for (const auto& r : config.robots) world.SetRobotPose(r.name, Sample(r.start, rng));
+      for (auto& r : robots) {
+        world.SetRobotPose(r.config->name, Sample(r.config->start, rng));
+        if (r.config->goal) r.goal = Sample(*r.config->goal, rng);
+      }
       world.Forward();
       bool overlap = false;
       const mjData* d = world.data();
@@ -202,7 +208,7 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
     traj.object_name = r.config->carried_name.empty() ? r.config->name : r.config->carried_name;
     traj.class_name = r.config->carried_name.empty() ? r.config->model : r.config->carried_model;
     traj.mobile = true;
-    traj.goal = r.config->goal;
+    if (r.config->goal) traj.goal = r.goal;
     run.objects.push_back(traj);
   }
   std::vector<VisibilityTrace> visibility(s.robots.size());
@@ -256,6 +262,13 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
       {
         perception::StageTimer::ScopedStage st(&timer, "tracking");
         tracks = tracker.Update(t, measurements);
+        if (std::getenv("TESTBED_DEBUG_TRACKS")) {
+          std::fprintf(stderr, "t=%.3f dets=%zu meas:", t, detections.size());
+          for (const auto& m : measurements) std::fprintf(stderr, " %s(%.2f,%.2f,%.0f)", m.class_name.c_str(), m.pose.x, m.pose.y, m.pose.yaw * 57.3);
+          std::fprintf(stderr, " | tracks:");
+          for (const auto& k : tracks) std::fprintf(stderr, " #%d%s %s(%.2f,%.2f) miss%d", k.id, k.confirmed ? "" : "?", k.class_name.c_str(), k.pose.x, k.pose.y, k.missed_frames);
+          std::fprintf(stderr, "\n");
+        }
         for (auto& r : s.robots) s.Bind(r, tracks, t, s.robots);
       }
       Delivery delivery{t + c.camera.latency_s, {}};
@@ -299,7 +312,7 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
         if (r.config->goal) {
           // Without any estimate yet, the robot waits; with a stale one it acts on what it has,
           // as the real system does while the Kalman filter predicts through an occlusion.
-          if (r.estimate_valid) twist = r.controller->Compute(r.estimate, *r.config->goal).twist;
+          if (r.estimate_valid) twist = r.controller->Compute(r.estimate, r.goal).twist;
         } else {
           const common::PlanarPose truth = s.world.BodyPlanarPose(r.carried_body);
           const auto& path = r.config->path;
@@ -332,10 +345,22 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
     run.metrics["timing_" + stage + "_ms"] = st.mean_ms;
   }
   ScoreRun(c, visibility, &run);
-  for (const auto& r : c.robots) {
-    if (r.goal) {
-      const auto* cam = s.world.data()->cam_xpos + 3 * s.camera_id;
-      run.metrics["goal_distance_from_camera_m"] = std::hypot(r.goal->x - cam[0], r.goal->y - cam[1]);
+  const mjtNum* cam = s.world.data()->cam_xpos + 3 * s.camera_id;
+  double goal_distance = 0.0;
+  int with_goal = 0;
+  for (const auto& r : s.robots) {
+    if (!r.config->goal) continue;
+    goal_distance += std::hypot(r.goal.x - cam[0], r.goal.y - cam[1]);
+    ++with_goal;
+  }
+  if (with_goal) {
+    // Success by distance band: the reference's one failure was a goal far from the camera (Sec. V-B4).
+    const double d = goal_distance / with_goal;
+    run.metrics["goal_distance_from_camera_m"] = d;
+    const char* band = d < 4.5 ? "near" : (d >= 5.5 ? "far" : nullptr);
+    if (band) {
+      run.metrics[std::string("success_rate_") + band + "_goals"] = run.metrics["success_rate"];
+      run.metrics[std::string("steady_state_translation_") + band + "_m"] = run.metrics["steady_state_translation_m"];
     }
   }
   return run;

@@ -116,7 +116,7 @@ PoseRange ReadPoseRange(const std::string& file, const std::string& path, const 
 common::PlanarPose ReadPose(const std::string& file, const std::string& path, const YAML::Node& n) {
   const PoseRange r = ReadPoseRange(file, path, n);
   if (r.x.min != r.x.max || r.y.min != r.y.max || r.yaw.min != r.yaw.max) {
-    throw ScenarioError(file, path, "a goal or waypoint is a fixed pose, not a range");
+    throw ScenarioError(file, path, "a waypoint is a fixed pose, not a range");
   }
   return {r.x.min, r.y.min, common::WrapAngle(r.yaw.min)};
 }
@@ -292,7 +292,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
     }
     if (!o.Has("start")) o.Fail(p + ".start", "required field missing");
     r.start = ReadPoseRange(path, p + ".start", o.Node("start"));
-    if (o.Has("goal")) r.goal = ReadPose(path, p + ".goal", o.Node("goal"));
+    if (o.Has("goal")) r.goal = ReadPoseRange(path, p + ".goal", o.Node("goal"));
     if (o.Has("path")) {
       const YAML::Node wps = o.Node("path");
       if (!wps.IsSequence() || wps.size() == 0) o.Fail(p + ".path", "expected a non-empty list of poses");

@@ -23,6 +23,10 @@ const std::map<std::string, MetricInfo>& MetricCatalogue() {
       {"steady_state_rotation_deg", {Aggregation::kMean, "mean GT |yaw error| over the final settle_s"}},
       {"time_to_goal_s", {Aggregation::kMean, "time after which a successful robot stayed within tolerance"}},
       {"goal_distance_from_camera_m", {Aggregation::kMean, "ground distance from the camera to the goal"}},
+      {"success_rate_near_goals", {Aggregation::kMean, "success_rate of runs whose goal is < 4.5 m from the camera"}},
+      {"success_rate_far_goals", {Aggregation::kMean, "success_rate of runs whose goal is >= 5.5 m from the camera"}},
+      {"steady_state_translation_near_m", {Aggregation::kMean, "steady_state_translation_m of near-goal runs"}},
+      {"steady_state_translation_far_m", {Aggregation::kMean, "steady_state_translation_m of far-goal runs"}},
       {"real_time_factor", {Aggregation::kMean, "simulated seconds per wall-clock second"}},
       {"runs_completed", {Aggregation::kMean, "share of seeds that ran to the end (no instability)"}},
   };

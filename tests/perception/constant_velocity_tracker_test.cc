@@ -1,10 +1,10 @@
 #include "perception/constant_velocity_tracker.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace perception {
 namespace {
@@ -66,12 +66,15 @@ TEST(ConstantVelocityTracker, KeepsTrackThroughThreeSecondOcclusion) {
 
 TEST(ConstantVelocityTracker, YawCrossingPiStaysSmoothWithoutNewTrack) {
   ConstantVelocityTracker tracker;
+  // Noisy yaw, so near +-pi the measurement and the prediction often sit on opposite sides of the cut.
+  std::mt19937 rng(2);
+  std::normal_distribution<double> nyaw(0.0, 0.03);
   const double w = 0.5;  // rad/s, from 2.6 rad through +pi to about -2.5 rad
   double previous_yaw = 0.0;
   int id = -1;
   for (int k = 0; k < 60; ++k) {
     const double t = k * kDt, yaw_true = 2.6 + w * t;
-    const auto& tracks = tracker.Update(t, {Measure("chair", 1.0, 1.0, yaw_true)});
+    const auto& tracks = tracker.Update(t, {Measure("chair", 1.0, 1.0, yaw_true + nyaw(rng))});
     ASSERT_EQ(tracks.size(), 1u) << "frame " << k;
     const Track& track = tracks[0];
     if (k == 0) id = track.id;
@@ -82,12 +85,26 @@ TEST(ConstantVelocityTracker, YawCrossingPiStaysSmoothWithoutNewTrack) {
       EXPECT_LT(std::abs(common::AngleDiff(track.pose.yaw, previous_yaw)), 0.1) << "frame " << k;
     }
     if (k > 10) {
-      EXPECT_LT(std::abs(common::AngleDiff(track.pose.yaw, yaw_true)), 0.05) << "frame " << k;
+      EXPECT_LT(std::abs(common::AngleDiff(track.pose.yaw, yaw_true)), 0.06) << "frame " << k;
     }
     previous_yaw = track.pose.yaw;
   }
   ASSERT_GT(2.6 + w * 59 * kDt, common::kPi + 1.0);  // the truth did wrap, well past pi
-  EXPECT_NEAR(tracker.tracks()[0].yaw_rate, w, 0.1);
+  EXPECT_NEAR(tracker.tracks()[0].yaw_rate, w, 0.15);
+}
+
+TEST(ConstantVelocityTracker, StationaryAtPiStaysWrapped) {
+  // Facing backwards: noisy measurements land on both sides of the cut, and so do the corrections.
+  ConstantVelocityTracker tracker;
+  std::mt19937 rng(4);
+  std::normal_distribution<double> nyaw(0.0, 0.03);
+  for (int k = 0; k < 100; ++k) {
+    const auto& tracks = tracker.Update(k * kDt, {Measure("sofa", 2.0, 0.5, common::kPi + nyaw(rng))});
+    ASSERT_EQ(tracks.size(), 1u);
+    EXPECT_GT(tracks[0].pose.yaw, -common::kPi) << "frame " << k;
+    EXPECT_LE(tracks[0].pose.yaw, common::kPi) << "frame " << k;
+    EXPECT_LT(std::abs(common::AngleDiff(tracks[0].pose.yaw, common::kPi)), 0.05) << "frame " << k;
+  }
 }
 
 TEST(ConstantVelocityTracker, CrossingObjectsKeepDistinctIds) {
@@ -102,7 +119,8 @@ TEST(ConstantVelocityTracker, CrossingObjectsKeepDistinctIds) {
     const double t = k * dt;
     const PoseMeasurement a = Measure("chair", -2.0 + v * t + n(rng), 0.0 + n(rng), 0.0);
     const PoseMeasurement b = Measure("chair", 2.0 - v * t + n(rng), 0.06 + n(rng), common::kPi);
-    const auto& tracks = tracker.Update(t, k % 2 ? std::vector<PoseMeasurement>{a, b} : std::vector<PoseMeasurement>{b, a});
+    const auto& tracks =
+        tracker.Update(t, k % 2 ? std::vector<PoseMeasurement>{a, b} : std::vector<PoseMeasurement>{b, a});
     ASSERT_EQ(tracks.size(), 2u) << "frame " << k;
     if (k == 0) {
       const bool a_first = std::abs(tracks[0].pose.y) < 0.03;
@@ -131,16 +149,19 @@ TEST(ConstantVelocityTracker, BirthsOnlyAboveScoreThresholdAndWeakMeasurementsSt
   ConstantVelocityTracker tracker;  // birth_min_score = 0.5
   EXPECT_TRUE(tracker.Update(0.0, {Measure("chair", 1.0, 1.0, 0.0, 0.45)}).empty());
   ASSERT_EQ(tracker.Update(kDt, {Measure("chair", 1.0, 1.0, 0.0, 0.5)}).size(), 1u);
-  const auto& tracks = tracker.Update(2 * kDt, {Measure("chair", 1.01, 1.0, 0.0, 0.2),
-                                               Measure("chair", 4.0, 1.0, 0.0, 0.3)});
+  const auto& tracks =
+      tracker.Update(2 * kDt, {Measure("chair", 1.01, 1.0, 0.0, 0.2), Measure("chair", 4.0, 1.0, 0.0, 0.3)});
   ASSERT_EQ(tracks.size(), 1u);
   EXPECT_EQ(tracks[0].hits, 2);
   EXPECT_EQ(tracks[0].missed_frames, 0);
 }
 
 TEST(ConstantVelocityTracker, ClassIsMajorityVoteAndIdsIncrease) {
-  ConstantVelocityTracker tracker;
-  const char* classes[] = {"table", "chair", "chair", "table", "chair"};
+  TrackerConfig config;
+  config.class_aware_association = false;  // let confused classes reach the track, so the vote decides
+  ConstantVelocityTracker tracker(config);
+  // Neither the first nor the last class is the majority.
+  const char* classes[] = {"table", "chair", "chair", "chair", "table"};
   for (int k = 0; k < 5; ++k) tracker.Update(k * kDt, {Measure(classes[k], 0.0, 0.0, 0.0)});
   ASSERT_EQ(tracker.tracks().size(), 1u);
   EXPECT_EQ(tracker.tracks()[0].class_name, "chair");
@@ -154,13 +175,69 @@ TEST(ConstantVelocityTracker, ClassIsMajorityVoteAndIdsIncrease) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
+TEST(ConstantVelocityTracker, ClassAwareAssociationKeepsChairTrackOffPassingTable) {
+  // A chair track goes unseen while a table is measured right where the chair was predicted.
+  ConstantVelocityTracker tracker;
+  for (int k = 0; k < 5; ++k) tracker.Update(k * kDt, {Measure("chair", 0.0, 0.0, 0.0)});
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  const int chair = tracker.tracks()[0].id;
+  for (int k = 5; k < 10; ++k) tracker.Update(k * kDt, {Measure("table", 0.1, 0.0, 1.0)});
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  for (const auto& t : tracker.tracks()) {
+    if (t.id == chair) {
+      EXPECT_EQ(t.class_name, "chair");
+      EXPECT_NEAR(t.pose.x, 0.0, 1e-6);  // never corrected by a table measurement
+      EXPECT_EQ(t.missed_frames, 5);
+    } else {
+      EXPECT_EQ(t.class_name, "table");
+    }
+  }
+}
+
+TEST(ConstantVelocityTracker, YawGateRejectsWrongHeadingNearby) {
+  ConstantVelocityTracker tracker;
+  for (int k = 0; k < 5; ++k) tracker.Update(k * kDt, {Measure("chair", 0.0, 0.0, 0.0)});
+  const int id = tracker.tracks()[0].id;
+  // 0.1 m away but facing 2.5 rad off, one frame after the last update: another object, not this chair.
+  tracker.Update(5 * kDt, {Measure("chair", 0.1, 0.0, 2.5)});
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].missed_frames, 1);
+  EXPECT_NEAR(tracker.tracks()[0].pose.yaw, 0.0, 1e-6);
+  // A modest heading change is accepted.
+  tracker.Update(6 * kDt, {Measure("chair", 0.0, 0.0, 0.3)});
+  EXPECT_EQ(tracker.tracks()[0].missed_frames, 0);
+}
+
+TEST(ConstantVelocityTracker, GateStopsGrowingAtGateMax) {
+  TrackerConfig config;
+  config.gate_max_m = 1.0;
+  ConstantVelocityTracker tracker(config);
+  for (int k = 0; k < 5; ++k) tracker.Update(k * kDt, {Measure("chair", 0.0, 0.0, 0.0)});
+  const int id = tracker.tracks()[0].id;
+  // After 3.5 s unseen the uncapped gate would be 0.3 + 0.5 * 3.5 = 2.05 m; 1.5 m away is beyond the cap.
+  tracker.Update(4 * kDt + 3.5, {Measure("chair", 1.5, 0.0, 0.0)});
+  ASSERT_EQ(tracker.tracks().size(), 2u);
+  EXPECT_EQ(tracker.tracks()[0].id, id);
+  EXPECT_EQ(tracker.tracks()[0].missed_frames, 1);
+  // Within the cap it is re-acquired.
+  tracker.Update(4 * kDt + 3.6, {Measure("chair", 0.8, 0.0, 0.0)});
+  EXPECT_EQ(tracker.tracks()[0].missed_frames, 0);
+}
+
 TEST(ConstantVelocityTracker, RejectsTimeGoingBackwardsAndBadConfig) {
   ConstantVelocityTracker tracker;
   tracker.Update(1.0, {});
   EXPECT_THROW(tracker.Update(0.5, {}), std::invalid_argument);
+  EXPECT_THROW(tracker.Update(2.0, {Measure("chair", std::nan(""), 0.0, 0.0)}), std::invalid_argument);
   TrackerConfig bad;
   bad.meas_sigma_xy_m = 0.0;
-  EXPECT_THROW(ConstantVelocityTracker{bad}, std::invalid_argument);
+  try {
+    ConstantVelocityTracker{bad};
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("meas_sigma_xy_m"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 #include "perception/depth_lifting.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace perception {
 namespace {
@@ -92,6 +92,22 @@ TEST(DepthLifting, ProjectLiftRoundTripAtSubPixel) {
     // Only the float32 depth storage limits the round trip.
     EXPECT_LT((*lifted - p_camera).norm(), 1e-6) << "trial " << trial;
   }
+}
+
+TEST(DepthLifting, ConfigErrorsNameTheField) {
+  DepthLiftingConfig config;
+  config.window_radius_px = -1;
+  try {
+    Validate(config);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("window_radius_px"), std::string::npos) << e.what();
+  }
+  config = DepthLiftingConfig{};
+  config.max_depth_m = 0.1;  // below min_depth_m
+  EXPECT_THROW(LiftKeypoint(Depth(2.0f), Kinect(), 10, 10, config), std::invalid_argument);
+  config.min_depth_m = 0.0;  // 0 is a valid near limit: invalid pixels are already 0
+  EXPECT_NO_THROW(Validate(config));
 }
 
 TEST(DepthLifting, RejectsNonFloatDepth) {

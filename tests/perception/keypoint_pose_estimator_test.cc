@@ -1,11 +1,11 @@
 #include "perception/keypoint_pose_estimator.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace perception {
 namespace {
@@ -27,9 +27,8 @@ CameraCalibration LivingRoomCamera() {
 KeypointModel TableModel() {
   KeypointModel m;
   m.class_name = "table";
-  m.points_object = {{0.6, 0.4, 0.75},  {0.6, -0.4, 0.75},  {-0.6, -0.4, 0.75}, {-0.6, 0.4, 0.75},
-                     {0.0, 0.4, 0.75},  {0.0, -0.4, 0.75},  {0.55, 0.35, 0.0},  {0.55, -0.35, 0.0},
-                     {-0.55, -0.35, 0.0}, {-0.55, 0.35, 0.0}};
+  m.points_object = {{0.6, 0.4, 0.75},  {0.6, -0.4, 0.75}, {-0.6, -0.4, 0.75}, {-0.6, 0.4, 0.75},   {0.0, 0.4, 0.75},
+                     {0.0, -0.4, 0.75}, {0.55, 0.35, 0.0}, {0.55, -0.35, 0.0}, {-0.55, -0.35, 0.0}, {-0.55, 0.35, 0.0}};
   for (size_t i = 0; i < m.points_object.size(); ++i) m.keypoint_names.push_back("kp" + std::to_string(i));
   return m;
 }
@@ -73,8 +72,9 @@ struct Scene {
 };
 
 // Renders the table's keypoints into a floor depth image and detects them with sub-pixel noise.
-Scene MakeScene(unsigned seed) {
+Scene MakeScene(unsigned seed, const Eigen::Isometry3d& X_world_table = TablePose()) {
   Scene s;
+  s.X_world_table = X_world_table;
   s.frame.stamp = 12.5;
   s.frame.rgb = cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
   s.frame.depth = FloorDepth(s.cal);
@@ -115,6 +115,18 @@ TEST(KeypointPoseEstimator, RecoversTablePoseFromCleanDepth) {
   EXPECT_EQ(e.num_keypoints_lifted, 10);
   EXPECT_EQ(e.inlier_keypoint_ids.size(), 10u);
   ExpectPoseNear(e, s.X_world_table);
+}
+
+TEST(KeypointPoseEstimator, DropsRegistrationsThatAreNotUpright) {
+  // The same table tipped 30 deg about its x axis: consistent keypoints, but furniture does not stand so.
+  Eigen::Isometry3d X_tipped = TablePose();
+  X_tipped.linear() = X_tipped.linear() * Eigen::AngleAxisd(common::DegToRad(30.0), Eigen::Vector3d::UnitX());
+  X_tipped.translation().z() = 0.3;
+  const Scene s = MakeScene(3, X_tipped);
+  KeypointPoseEstimatorConfig config;
+  EXPECT_TRUE(KeypointPoseEstimator({s.model}, config).Estimate(s.frame, s.cal, {s.detection}).empty());
+  config.max_tilt_rad = common::DegToRad(35.0);
+  EXPECT_EQ(KeypointPoseEstimator({s.model}, config).Estimate(s.frame, s.cal, {s.detection}).size(), 1u);
 }
 
 TEST(KeypointPoseEstimator, ToleratesOccludedMissingAndUndetectedKeypoints) {
@@ -185,9 +197,7 @@ TEST(StageTimer, ReportsCountMeanP95AndMax) {
   EXPECT_DOUBLE_EQ(r.p95_ms, 19.0);
   EXPECT_DOUBLE_EQ(r.max_ms, 20.0);
   EXPECT_EQ(stats.at("lifting").count, 1);
-  {
-    StageTimer::ScopedStage scoped(&timer, "tracking");
-  }
+  { StageTimer::ScopedStage scoped(&timer, "tracking"); }
   EXPECT_EQ(timer.Stats().at("tracking").count, 1);
   timer.Clear();
   EXPECT_TRUE(timer.Stats().empty());

@@ -1,12 +1,12 @@
 #include "perception/robust_keypoint_registration.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <set>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace perception {
 namespace {
@@ -121,6 +121,27 @@ TEST(RobustKeypointRegistration, FiftyPercentGrossOutliers) { RunOutlierTrials(0
 
 TEST(RobustKeypointRegistration, SixtyPercentGrossOutliers) { RunOutlierTrials(0.6, 15, 30, 12); }
 
+// Beyond what GNC-TLS alone tolerates; the pairwise-consistency clique still isolates the inliers.
+TEST(RobustKeypointRegistration, EightyPercentGrossOutliers) { RunOutlierTrials(0.8, 25, 20, 13); }
+
+// Outliers that pass every pairwise test: a thin occluder shifts some keypoints by the same 11 cm, so
+// all distances change by less than twice the bound and the clique is the whole set.
+TEST(RobustKeypointRegistration, RejectsOutliersThatAgreePairwise) {
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 10; ++trial) {
+    const auto source = SofaKeypoints(10, rng);
+    const Eigen::Isometry3d X_true = RandomPose(rng);
+    auto target = Transform(X_true, source, 0.002, rng);
+    const Eigen::Vector3d shift = 0.11 * Eigen::Vector3d(1.0, -0.5, 0.3).normalized();
+    for (int i : {1, 4, 7, 8}) target[i] += shift;
+    const RegistrationResult r = RegisterWithCorrespondences(source, target, RegistrationConfig{});
+    ASSERT_EQ(r.status, RegistrationStatus::kOk) << r.message;
+    EXPECT_EQ(r.inliers, std::vector<int>({0, 2, 3, 5, 6, 9})) << "trial " << trial;
+    EXPECT_LT(TranslationError(r.X_target_source, X_true), 0.02) << "trial " << trial;
+    EXPECT_LT(RotationErrorDeg(r.X_target_source, X_true), 1.0) << "trial " << trial;
+  }
+}
+
 TEST(RobustKeypointRegistration, MissingPointsAreSkipped) {
   std::mt19937 rng(4);
   const auto source = SofaKeypoints(10, rng);
@@ -171,7 +192,15 @@ TEST(RobustKeypointRegistration, RejectsBadInput) {
   EXPECT_THROW(RegisterWithCorrespondences(three, two, RegistrationConfig{}), std::invalid_argument);
   RegistrationConfig bad;
   bad.noise_bound_m = 0.0;
-  EXPECT_THROW(RegisterWithCorrespondences(three, three, bad), std::invalid_argument);
+  try {
+    RegisterWithCorrespondences(three, three, bad);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("noise_bound_m"), std::string::npos) << e.what();
+  }
+  bad = RegistrationConfig{};
+  bad.min_inliers = 2;
+  EXPECT_THROW(Validate(bad), std::invalid_argument);
 }
 
 TEST(PlanarPoseFromIsometry, ExtractsGroundPositionAndWrappedYaw) {

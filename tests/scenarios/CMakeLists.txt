@@ -1,1 +1,2 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/ReportWriterTests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ScenarioTests.cmake)

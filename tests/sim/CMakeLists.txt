@@ -1,1 +1,14 @@
-# placeholder: filled in by the module's owner
+# Unit tests of sim/ (scene composition, world, rendering, sensor and detector error models, omni drive).
+# The "sim." prefix lets `ctest -R sim` select them. Tests read scenes/ and models/ from the source tree.
+foreach(name
+    scene_composer_test
+    offscreen_renderer_test
+    depth_sensor_model_test
+    simulated_keypoint_detector_test
+    world_instability_test
+    simulated_omni_drive_test)
+  add_executable(sim_${name} ${name}.cc)
+  target_link_libraries(sim_${name} PRIVATE testbed::sim GTest::gtest_main testbed_warnings)
+  target_compile_definitions(sim_${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(sim_${name} TEST_PREFIX "sim.")
+endforeach()

@@ -3,24 +3,28 @@
 // birth and deletion. Follows the reference paper, section III-D (tracking management, Eq. 6).
 #pragma once
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "common/planar_pose.h"
 
 namespace perception {
 
 struct TrackerConfig {
-  double max_speed_mps = 0.5;   // fastest an object moves; widens the gate while a track goes unseen
-  double gate_base_m = 0.3;     // gate right after an update
-  double birth_min_score = 0.5;  // unmatched measurements below this do not start a track
-  int confirm_hits = 3;          // matched measurements (the birth one included) before a track is confirmed
-  int max_missed_frames = 60;    // deleted after more consecutive misses than this (4 s at 15 Hz)
-  double accel_noise_mps2 = 0.5;         // white linear acceleration, per axis
-  double yaw_accel_noise_radps2 = 1.0;   // white angular acceleration
+  double max_speed_mps = 0.5;           // fastest an object moves; widens the gate while a track goes unseen
+  double gate_base_m = 0.3;             // gate right after an update
+  double gate_max_m = 2.0;              // the gate stops growing here, so a long-lost track cannot grab a far object
+  double yaw_gate_base_rad = 0.6;       // yaw gate right after an update ...
+  double max_yaw_rate_radps = 0.6;      // ... widened at the fastest turn rate, so a wrong-yaw registration of
+                                        // another object cannot capture a track that has gone unseen
+  bool class_aware_association = true;  // a measurement only updates a track of its class (majority vote)
+  double birth_min_score = 0.5;         // unmatched measurements below this do not start a track
+  int confirm_hits = 3;                 // matched measurements (the birth one included) before a track is confirmed
+  int max_missed_frames = 60;           // deleted after more consecutive misses than this (4 s at 15 Hz)
+  double accel_noise_mps2 = 0.5;        // white linear acceleration, per axis
+  double yaw_accel_noise_radps2 = 1.0;  // white angular acceleration
   double meas_sigma_xy_m = 0.03;
   double meas_sigma_yaw_rad = 0.06;
   double initial_velocity_sigma_mps = 0.5;
@@ -35,23 +39,24 @@ struct PoseMeasurement {
 
 struct Track {
   int id = 0;
-  std::string class_name;  // majority vote over the matched measurements
-  common::PlanarPose pose;  // filtered; the prediction when unmatched this frame
+  std::string class_name;     // majority vote over the matched measurements
+  common::PlanarPose pose;    // filtered; the prediction when unmatched this frame
   double vx = 0.0, vy = 0.0;  // m/s, world frame
   double yaw_rate = 0.0;      // rad/s
   int hits = 0;
-  int missed_frames = 0;  // consecutive updates without a match
-  bool confirmed = false;  // stays true once reached
+  int missed_frames = 0;           // consecutive updates without a match
+  bool confirmed = false;          // stays true once reached
   double last_update_stamp = 0.0;  // s, last matched measurement
 };
 
 class ConstantVelocityTracker {
  public:
-  // Throws std::invalid_argument on a non-positive sigma, speed or gate, or confirm_hits < 1.
+  // Throws std::invalid_argument naming the first bad field (negative speed, non-positive gate or sigma,
+  // confirm_hits < 1, max_missed_frames < 0).
   explicit ConstantVelocityTracker(TrackerConfig config = {});
 
   // Predicts every track to `stamp`, associates, corrects, starts and deletes tracks.
-  // Throws std::invalid_argument if stamp is earlier than the previous one.
+  // Throws std::invalid_argument if stamp is earlier than the previous one or a pose is not finite.
   const std::vector<Track>& Update(double stamp, const std::vector<PoseMeasurement>& measurements);
   const std::vector<Track>& tracks() const { return tracks_; }
   void Reset();

@@ -3,10 +3,9 @@
 // each keypoint"); a window median keeps a keypoint on a depth edge from picking up the background.
 #pragma once
 
-#include <optional>
-
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "perception/types.h"
 
@@ -18,11 +17,15 @@ struct DepthLiftingConfig {
   double max_depth_m = 8.0;  // sensor's far limit
 };
 
+// Throws std::invalid_argument naming the first bad field (window_radius_px >= 0,
+// 0 <= min_depth_m < max_depth_m).
+void Validate(const DepthLiftingConfig& config);
+
 // Point in the optical camera frame of the keypoint at sub-pixel (u, v), with the median of the valid
 // depths in the window (clipped to the image). Empty when no depth in the window is valid (0 or NaN)
 // or the median lies outside [min_depth_m, max_depth_m].
 // Throws std::invalid_argument if depth is not CV_32FC1 or the config is invalid.
-std::optional<Eigen::Vector3d> LiftKeypoint(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
-                                            double u, double v, const DepthLiftingConfig& config);
+std::optional<Eigen::Vector3d> LiftKeypoint(const cv::Mat& depth, const CameraIntrinsics& intrinsics, double u,
+                                            double v, const DepthLiftingConfig& config);
 
 }  // namespace perception

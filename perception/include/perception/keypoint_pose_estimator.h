@@ -3,11 +3,10 @@
 // Follows the reference paper, section III-C (6D pose estimation).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "common/planar_pose.h"
 #include "perception/depth_lifting.h"
@@ -32,12 +31,15 @@ struct KeypointPoseEstimatorConfig {
   DepthLiftingConfig lifting;
   RegistrationConfig registration;
   double min_keypoint_score = 0.3;  // weaker keypoints are treated as not detected
+  // Furniture stands upright (the reference assumes it is never turned over): a registration whose z axis
+  // tilts more than this is a wrong solution from too few or wrong keypoints, and is dropped.
+  double max_tilt_rad = 0.25;
 };
 
 class KeypointPoseEstimator {
  public:
-  // Throws std::invalid_argument on an empty or duplicate class name, or a model whose keypoint names
-  // (when given) do not match its points.
+  // Throws std::invalid_argument on an invalid config, an empty or duplicate class name, a model with more
+  // than 64 keypoints, or one whose keypoint names (when given) do not match its points.
   KeypointPoseEstimator(std::vector<KeypointModel> models, KeypointPoseEstimatorConfig config);
 
   // One estimate per detection whose class has a model and whose registration succeeds; the others

@@ -4,10 +4,9 @@
 // GNC-TLS (Yang et al. 2020, "Graduated Non-Convexity for Robust Spatial Perception"), then a refit.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "common/planar_pose.h"
 
@@ -31,14 +30,21 @@ const char* ToString(RegistrationStatus status);
 
 struct RegistrationResult {
   RegistrationStatus status = RegistrationStatus::kTooFewPoints;
-  std::string message;  // why it failed, empty on kOk
+  std::string message;                                                // why it failed, empty on kOk
   Eigen::Isometry3d X_target_source = Eigen::Isometry3d::Identity();  // target = X * source
-  std::vector<int> inliers;  // indices into source/target, increasing
-  double rms_residual_m = 0.0;  // over the inliers, after the refit
+  std::vector<int> inliers;                                           // indices into source/target, increasing
+  double rms_residual_m = 0.0;                                        // over the inliers, after the refit
 };
+
+// Throws std::invalid_argument naming the first bad field (noise_bound_m > 0, min_inliers >= 3,
+// max_gnc_iterations >= 0, gnc_factor > 1).
+void Validate(const RegistrationConfig& config);
 
 // Finds X_target_source with target[i] ~ X * source[i] for the inliers. A pair whose source or target
 // has a non-finite coordinate counts as missing (e.g. a keypoint without depth) and is never an inlier.
+// Every maximum clique is a hypothesis (and, when GNC-TLS rejects some of its members, so is the clique
+// less each member in turn); inliers are the valid points within noise_bound_m of its estimate, and the
+// hypothesis with the lowest truncated-least-squares cost is refitted on them.
 // Throws std::invalid_argument on a size mismatch, more than 64 pairs, or an invalid config.
 RegistrationResult RegisterWithCorrespondences(const std::vector<Eigen::Vector3d>& source,
                                                const std::vector<Eigen::Vector3d>& target,

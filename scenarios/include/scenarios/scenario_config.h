@@ -56,7 +56,7 @@ struct RobotConfig {
   std::string carried_name;   // furniture carried through the Tripous attachment
   std::string carried_model;
   PoseRange start;
-  std::optional<common::PlanarPose> goal;  // closed loop on the visual estimate
+  std::optional<PoseRange> goal;           // closed loop on the visual estimate; sampled per seed
   std::vector<Waypoint> path;              // or: a scripted operator drives this path (open loop)
   double path_speed_mps = 0.25;
   double path_yaw_rate_radps = 0.5;

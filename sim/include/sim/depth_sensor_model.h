@@ -12,8 +12,10 @@
 namespace sim {
 
 struct TimeOfFlightDepthConfig {
-  double min_range_m = 0.5;      // Kinect v2: 0.5 - 4.5 m
-  double max_range_m = 4.5;
+  // Kinect v2 is specified for 0.5 - 4.5 m but returns depth to about 8 m with the error growing, which
+  // is what a room-scale setup uses.
+  double min_range_m = 0.5;
+  double max_range_m = 8.0;
   double sigma_base_m = 0.0015;  // sigma(z) = base + per_m * z
   double sigma_per_m = 0.0015;
   double dropout_rate = 0.002;   // random invalid pixels

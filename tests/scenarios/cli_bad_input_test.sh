@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# Bad input to the `testbed` CLI (shared/CONVENTIONS.md, Errors): every case must exit with code 2,
+# print exactly ONE line on stderr naming the file and the field, and leave no --out folder (nor
+# DIR.partial) behind.
+#   usage: cli_bad_input_test.sh TESTBED_EXECUTABLE SCRATCH_DIR
+set -u
+
+testbed=${1:?usage: cli_bad_input_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+scratch=${2:?usage: cli_bad_input_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+
+rm -rf "$scratch"
+mkdir -p "$scratch"
+scratch=$(cd "$scratch" && pwd)
+
+failures=0
+fail() {
+  echo "FAIL [$case_name]: $*"
+  failures=$((failures + 1))
+}
+
+# A valid scenario; each case below breaks one thing. $1: scene file.
+valid_scenario() {
+  cat <<EOF
+name: test/cli_bad_input
+scene: $1
+models_dir: $repo/models
+duration_s: 1
+seeds: 1
+camera: {name: kinect, width: 64, height: 48}
+control: {controller: translate_then_rotate}
+robots:
+  - name: bot
+    model: omnibot
+    carries: {name: chair, model: chair}
+    start: {x: 0, y: 0, yaw_deg: 0}
+    goal: {x: 0.5, y: 0, yaw_deg: 0}
+criteria:
+  - {metric: success_rate, op: ">=", threshold: 0.9}
+EOF
+}
+
+# expect_bad_input NAME FILE FIELD ARGS...: runs `testbed ARGS... --out OUT` and checks the contract.
+# FILE and FIELD must both appear on the one stderr line (FILE may be empty for CLI arguments).
+expect_bad_input() {
+  case_name=$1
+  local file=$2 field=$3
+  shift 3
+  local out="$scratch/out_$case_name"
+  local err="$scratch/stderr_$case_name.txt"
+  rm -rf "$out" "$out.partial"
+  "$testbed" "$@" --out "$out" >"$scratch/stdout_$case_name.txt" 2>"$err"
+  local rc=$?
+  [[ $rc -eq 2 ]] || fail "exit code $rc, expected 2"
+  local lines
+  lines=$(wc -l <"$err")
+  local first
+  first=$(head -n 1 "$err")
+  if [[ $lines -ne 1 || -z $first ]]; then
+    fail "stderr has $lines lines, expected exactly one:"
+    sed 's/^/    | /' "$err"
+  fi
+  if [[ -n $file && $first != *"$file"* ]]; then fail "stderr does not name the file '$file': $first"; fi
+  if [[ $first != *"$field"* ]]; then fail "stderr does not name the field '$field': $first"; fi
+  [[ ! -e $out ]] || fail "output folder $out exists"
+  [[ ! -e $out.partial ]] || fail "output folder $out.partial exists"
+  echo "checked [$case_name]: rc=$rc, stderr: $first"
+}
+
+scene="$repo/scenes/living_room.xml"
+valid="$scratch/valid.yaml"
+valid_scenario "$scene" >"$valid"
+
+# Malformed scenario: a flow mapping that is never closed.
+bad_yaml="$scratch/malformed.yaml"
+valid_scenario "$scene" | sed 's/^camera: {name: kinect, width: 64, height: 48}$/camera: {name: kinect, width: 64/' >"$bad_yaml"
+expect_bad_input malformed_yaml "$bad_yaml" "line " run "$bad_yaml"
+
+# Unknown class / model of the carried furniture.
+bad_model="$scratch/unknown_model.yaml"
+valid_scenario "$scene" | sed 's/carries: {name: chair, model: chair}/carries: {name: chair, model: chiar}/' >"$bad_model"
+expect_bad_input unknown_model "$bad_model" "robots[0].carries.model" run "$bad_model"
+
+# Unknown controller.
+bad_controller="$scratch/unknown_controller.yaml"
+valid_scenario "$scene" | sed 's/controller: translate_then_rotate/controller: pid_wizard/' >"$bad_controller"
+expect_bad_input unknown_controller "$bad_controller" "control.controller" run "$bad_controller"
+
+# A criterion on a metric that does not exist.
+bad_metric="$scratch/unknown_metric.yaml"
+valid_scenario "$scene" | sed 's/metric: success_rate/metric: sucess_rate/' >"$bad_metric"
+expect_bad_input unknown_metric "$bad_metric" "criteria[0].metric" run "$bad_metric"
+
+# A scene file that is not even XML.
+broken_xml="$scratch/broken_xml_scene.xml"
+printf '<mujoco model="broken">\n  <worldbody>\n    <geom type="box" size="0.1 0.1 0.1"\n</mujoco>\n' >"$broken_xml"
+valid_scenario "$broken_xml" >"$scratch/broken_xml_scene.yaml"
+expect_bad_input scene_not_xml "$broken_xml" "file" run "$scratch/broken_xml_scene.yaml"
+
+# A scene file that is XML but that MuJoCo cannot compile (misspelt attribute).
+broken_mjcf="$scratch/broken_mjcf_scene.xml"
+cat >"$broken_mjcf" <<'EOF'
+<mujoco model="broken">
+  <worldbody>
+    <geom name="floor" type="plane" sizes="3 3 0.1"/>
+    <camera name="kinect" pos="0 0 2"/>
+  </worldbody>
+</mujoco>
+EOF
+valid_scenario "$broken_mjcf" >"$scratch/broken_mjcf_scene.yaml"
+expect_bad_input scene_not_mjcf "$broken_mjcf" "MJCF" run "$scratch/broken_mjcf_scene.yaml"
+
+# A camera the scene does not have, and a camera image larger than the scene's offscreen buffer
+# (living_room.xml: offwidth 640 x offheight 480): both found only once the scene is compiled.
+bad_camera="$scratch/unknown_camera.yaml"
+valid_scenario "$scene" | sed 's/camera: {name: kinect,/camera: {name: webcam,/' >"$bad_camera"
+expect_bad_input unknown_camera "$bad_camera" "camera.name" run "$bad_camera"
+big_camera="$scratch/camera_too_large.yaml"
+valid_scenario "$scene" | sed 's/width: 64, height: 48/width: 1024, height: 768/' >"$big_camera"
+expect_bad_input camera_too_large "$big_camera" "camera." run "$big_camera"
+
+# Bad command line arguments (the scenario itself is valid).
+expect_bad_input negative_seeds "" "--seeds" run "$valid" --seeds -1
+expect_bad_input unknown_flag "" "--bogus" run "$valid" --bogus
+
+# A scenario file that does not exist.
+expect_bad_input missing_scenario "$scratch/no_such.yaml" "file" run "$scratch/no_such.yaml"
+
+if [[ $failures -gt 0 ]]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all bad-input cases behave"
