@@ -14,7 +14,7 @@ add_library(testbed::scenarios ALIAS testbed_scenarios)
 target_include_directories(testbed_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_scenarios
   PUBLIC testbed::sim testbed::perception testbed::control testbed::report
-  PRIVATE yaml-cpp testbed_warnings)
+  PRIVATE yaml-cpp spdlog::spdlog testbed_warnings)
 
 add_executable(testbed src/testbed_main.cc)
 target_link_libraries(testbed PRIVATE testbed::scenarios CLI11::CLI11 spdlog::spdlog opencv_imgproc opencv_imgcodecs testbed_warnings)

@@ -1,10 +1,10 @@
 #include "scenarios/runner.h"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <random>
+
+#include <spdlog/spdlog.h>
 
 #include "control/omni_wheel_kinematics.h"
 #include "perception/constant_velocity_tracker.h"
@@ -86,8 +86,21 @@ struct ScenarioRunner::Impl {
     return s;
   }
 
+  // The image size must fit the scene's offscreen buffer; that is the scenario's setting to fix.
+  static int CheckedWidth(const ScenarioConfig& c, const sim::World& w) {
+    const mjModel* m = w.model();
+    if (c.camera.width > m->vis.global.offwidth || c.camera.height > m->vis.global.offheight) {
+      throw ScenarioError(c.file, "camera.width/height",
+                          std::to_string(c.camera.width) + "x" + std::to_string(c.camera.height) +
+                              " exceeds the scene's offscreen buffer (<visual><global offwidth/offheight> = " +
+                              std::to_string(m->vis.global.offwidth) + "x" + std::to_string(m->vis.global.offheight) +
+                              " in " + c.scene_file + ")");
+    }
+    return c.camera.width;
+  }
+
   Impl(const ScenarioConfig& c, sim::GlContext& gl)
-      : config(c), world(Spec(c)), renderer(gl, world.model(), c.camera.width, c.camera.height) {
+      : config(c), world(Spec(c)), renderer(gl, world.model(), CheckedWidth(c, world), c.camera.height) {
     camera_id = mj_name2id(world.model(), mjOBJ_CAMERA, c.camera.name.c_str());
     if (camera_id < 0) throw ScenarioError(c.file, "camera.name", "scene has no camera '" + c.camera.name + "'");
 
@@ -182,8 +195,17 @@ struct ScenarioRunner::Impl {
   }
 };
 
-ScenarioRunner::ScenarioRunner(const ScenarioConfig& config, sim::GlContext& gl)
-    : impl_(std::make_unique<Impl>(config, gl)) {}
+ScenarioRunner::ScenarioRunner(const ScenarioConfig& config, sim::GlContext& gl) {
+  try {
+    impl_ = std::make_unique<Impl>(config, gl);
+  } catch (const sim::SceneError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    // The perception libraries validate their own configuration; their complaint is about the
+    // scenario file's perception settings.
+    throw ScenarioError(config.file, "perception", e.what());
+  }
+}
 ScenarioRunner::~ScenarioRunner() = default;
 const sim::World& ScenarioRunner::world() const { return impl_->world; }
 
@@ -262,12 +284,17 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
       {
         perception::StageTimer::ScopedStage st(&timer, "tracking");
         tracks = tracker.Update(t, measurements);
-        if (std::getenv("TESTBED_DEBUG_TRACKS")) {
-          std::fprintf(stderr, "t=%.3f dets=%zu meas:", t, detections.size());
-          for (const auto& m : measurements) std::fprintf(stderr, " %s(%.2f,%.2f,%.0f)", m.class_name.c_str(), m.pose.x, m.pose.y, m.pose.yaw * 57.3);
-          std::fprintf(stderr, " | tracks:");
-          for (const auto& k : tracks) std::fprintf(stderr, " #%d%s %s(%.2f,%.2f) miss%d", k.id, k.confirmed ? "" : "?", k.class_name.c_str(), k.pose.x, k.pose.y, k.missed_frames);
-          std::fprintf(stderr, "\n");
+        if (spdlog::should_log(spdlog::level::debug)) {
+          std::string line;
+          for (const auto& m : measurements) {
+            line += fmt::format(" {}({:.2f},{:.2f},{:.0f}deg)", m.class_name, m.pose.x, m.pose.y, common::RadToDeg(m.pose.yaw));
+          }
+          line += " | tracks:";
+          for (const auto& k : tracks) {
+            line += fmt::format(" #{}{} {}({:.2f},{:.2f}) missed {}", k.id, k.confirmed ? "" : "?", k.class_name, k.pose.x,
+                                k.pose.y, k.missed_frames);
+          }
+          spdlog::debug("t={:.3f} detections {} measurements:{}", t, detections.size(), line);
         }
         for (auto& r : s.robots) s.Bind(r, tracks, t, s.robots);
       }

@@ -10,18 +10,22 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Reads one YAML mapping with a path prefix for error messages and rejects keys nobody read, so a
-// misspelt key is an error instead of a silently kept default.
+// Reads one YAML mapping with a path prefix for error messages. Keys are checked against the mapping's
+// schema before any value is read, so a misspelt key is reported as such (never a silent default, and
+// never a confusing error about the field it was meant to be).
 class Fields {
  public:
-  Fields(const std::string& file, const std::string& path, const YAML::Node& node) : file_(file), path_(path), node_(node) {
+  Fields(const std::string& file, const std::string& path, const YAML::Node& node,
+         std::initializer_list<const char*> allowed)
+      : file_(file), path_(path), node_(node), allowed_(allowed.begin(), allowed.end()) {
     if (!node.IsMap()) Fail(path.empty() ? "(top level)" : path, "expected a mapping");
-  }
-  ~Fields() noexcept(false) {
-    if (std::uncaught_exceptions() > 0) return;
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
-      if (!read_.count(key)) Fail(Path(key), "unknown key (see scenarios/README.md for the schema)");
+      if (!allowed_.count(key)) {
+        std::string list;
+        for (const auto& a : allowed_) list += (list.empty() ? "" : ", ") + a;
+        Fail(Path(key), "unknown key (expected one of: " + list + ")");
+      }
     }
   }
   std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
@@ -29,11 +33,11 @@ class Fields {
     throw ScenarioError(file_, field, what);
   }
   bool Has(const std::string& key) {
-    read_.insert(key);
+    Known(key);
     return node_[key].IsDefined() && !node_[key].IsNull();
   }
   YAML::Node Node(const std::string& key) {
-    read_.insert(key);
+    Known(key);
     return node_[key];
   }
   template <typename T>
@@ -78,9 +82,12 @@ class Fields {
     if constexpr (std::is_same_v<T, bool>) return "true or false";
     return "a number";
   }
+  void Known(const std::string& key) const {
+    if (!allowed_.count(key)) throw std::logic_error("scenario schema: '" + Path(key) + "' read but not declared");
+  }
   std::string file_, path_;
   YAML::Node node_;
-  std::set<std::string> read_;
+  std::set<std::string> allowed_;
 };
 
 Range ReadRange(Fields& f, const std::string& key, double scale, bool required, double def = 0.0) {
@@ -105,7 +112,7 @@ Range ReadRange(Fields& f, const std::string& key, double scale, bool required, 
 }
 
 PoseRange ReadPoseRange(const std::string& file, const std::string& path, const YAML::Node& n) {
-  Fields f(file, path, n);
+  Fields f(file, path, n, {"x", "y", "yaw_deg"});
   PoseRange p;
   p.x = ReadRange(f, "x", 1.0, true);
   p.y = ReadRange(f, "y", 1.0, true);
@@ -137,23 +144,31 @@ void ReadDetector(Fields f, sim::SimulatedKeypointDetectorConfig* d) {
 
 void ReadPerception(Fields f, perception::KeypointPoseEstimatorConfig* e, perception::TrackerConfig* t) {
   if (f.Has("registration")) {
-    Fields r(f.file(), f.Path("registration"), f.Node("registration"));
+    Fields r(f.file(), f.Path("registration"), f.Node("registration"), {"noise_bound_m", "min_inliers"});
     e->registration.noise_bound_m = r.Positive("noise_bound_m", e->registration.noise_bound_m);
     r.Optional("min_inliers", &e->registration.min_inliers);
     if (e->registration.min_inliers < 3) r.Fail(r.Path("min_inliers"), "must be >= 3");
   }
   if (f.Has("lifting")) {
-    Fields l(f.file(), f.Path("lifting"), f.Node("lifting"));
+    Fields l(f.file(), f.Path("lifting"), f.Node("lifting"), {"window_radius_px", "min_depth_m", "max_depth_m"});
     l.Optional("window_radius_px", &e->lifting.window_radius_px);
     if (e->lifting.window_radius_px < 0) l.Fail(l.Path("window_radius_px"), "must be >= 0");
     e->lifting.min_depth_m = l.NonNegative("min_depth_m", e->lifting.min_depth_m);
     e->lifting.max_depth_m = l.Positive("max_depth_m", e->lifting.max_depth_m);
   }
   e->min_keypoint_score = f.Rate("min_keypoint_score", e->min_keypoint_score);
+  e->max_tilt_rad = common::DegToRad(f.Positive("max_tilt_deg", common::RadToDeg(e->max_tilt_rad)));
   if (f.Has("tracker")) {
-    Fields k(f.file(), f.Path("tracker"), f.Node("tracker"));
+    Fields k(f.file(), f.Path("tracker"), f.Node("tracker"),
+             {"max_speed_mps", "gate_base_m", "gate_max_m", "yaw_gate_base_rad", "max_yaw_rate_radps",
+              "birth_min_score", "confirm_hits", "max_missed_frames", "accel_noise_mps2", "yaw_accel_noise_radps2",
+              "meas_sigma_xy_m", "meas_sigma_yaw_rad"});
     t->max_speed_mps = k.Positive("max_speed_mps", t->max_speed_mps);
     t->gate_base_m = k.Positive("gate_base_m", t->gate_base_m);
+    t->gate_max_m = k.Positive("gate_max_m", t->gate_max_m);
+    if (t->gate_max_m < t->gate_base_m) k.Fail(k.Path("gate_max_m"), "must be >= gate_base_m");
+    t->yaw_gate_base_rad = k.Positive("yaw_gate_base_rad", t->yaw_gate_base_rad);
+    t->max_yaw_rate_radps = k.NonNegative("max_yaw_rate_radps", t->max_yaw_rate_radps);
     t->birth_min_score = k.Rate("birth_min_score", t->birth_min_score);
     k.Optional("confirm_hits", &t->confirm_hits);
     k.Optional("max_missed_frames", &t->max_missed_frames);
@@ -198,7 +213,9 @@ ScenarioConfig LoadScenario(const std::string& path) {
   }
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(path, "(top level)", "file is empty");
   const fs::path dir = fs::path(path).parent_path();
-  Fields f(path, "", root);
+  Fields f(path, "", root,
+           {"name", "description", "scene", "models_dir", "duration_s", "seeds", "ci_seeds", "camera", "detector",
+            "perception", "control", "scoring", "static_objects", "robots", "criteria"});
   c.name = f.Required<std::string>("name");
   f.Optional("description", &c.description);
   c.scene_file = (dir / f.Required<std::string>("scene")).lexically_normal().string();
@@ -216,12 +233,17 @@ ScenarioConfig LoadScenario(const std::string& path) {
   if (c.seeds < 1) f.Fail("seeds", "must be >= 1");
   if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..seeds");
 
-  if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera")), &c.camera);
-  if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector")), &c.detector);
-  if (f.Has("perception")) ReadPerception(Fields(path, "perception", f.Node("perception")), &c.estimator, &c.tracker);
+  if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise"}), &c.camera);
+  if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector"),
+                        {"pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",
+                         "far_pixel_noise_per_m", "instance_miss_rate", "class_confusion_rate",
+                         "false_instances_per_frame", "visibility_depth_tolerance_m", "min_visible_keypoints"}),
+                 &c.detector);
+  if (f.Has("perception")) ReadPerception(Fields(path, "perception", f.Node("perception"), {"registration", "lifting", "min_keypoint_score", "max_tilt_deg", "tracker"}),
+                   &c.estimator, &c.tracker);
 
   if (f.Has("control")) {
-    Fields k(path, "control", f.Node("control"));
+    Fields k(path, "control", f.Node("control"), {"rate_hz", "controller", "params"});
     c.control.rate_hz = k.Positive("rate_hz", c.control.rate_hz);
     k.Optional("controller", &c.control.controller);
     if (k.Has("params")) {
@@ -244,7 +266,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
   }
 
   if (f.Has("scoring")) {
-    Fields s(path, "scoring", f.Node("scoring"));
+    Fields s(path, "scoring", f.Node("scoring"), {"success_position_tolerance_m", "success_yaw_tolerance_deg", "settle_s"});
     c.scoring.success_position_tolerance_m = s.Positive("success_position_tolerance_m", c.scoring.success_position_tolerance_m);
     double yaw_deg = common::RadToDeg(c.scoring.success_yaw_tolerance_rad);
     c.scoring.success_yaw_tolerance_rad = common::DegToRad(s.Positive("success_yaw_tolerance_deg", yaw_deg));
@@ -261,7 +283,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
     if (!list.IsSequence()) f.Fail("static_objects", "expected a list");
     for (size_t i = 0; i < list.size(); ++i) {
       const std::string p = "static_objects[" + std::to_string(i) + "]";
-      Fields o(path, p, list[i]);
+      Fields o(path, p, list[i], {"name", "model", "pose"});
       StaticObjectConfig s;
       s.name = o.Required<std::string>("name");
       claim(p + ".name", s.name);
@@ -277,14 +299,15 @@ ScenarioConfig LoadScenario(const std::string& path) {
   if (!robots.IsSequence() || robots.size() == 0) f.Fail("robots", "expected a non-empty list");
   for (size_t i = 0; i < robots.size(); ++i) {
     const std::string p = "robots[" + std::to_string(i) + "]";
-    Fields o(path, p, robots[i]);
+    Fields o(path, p, robots[i],
+             {"name", "model", "carries", "start", "goal", "path", "path_speed_mps", "path_yaw_rate_radps", "motor"});
     RobotConfig r;
     r.name = o.Required<std::string>("name");
     claim(p + ".name", r.name);
     r.model = o.Required<std::string>("model");
     ResolveModelFile(c, r.model, p + ".model");
     if (o.Has("carries")) {
-      Fields k(path, p + ".carries", o.Node("carries"));
+      Fields k(path, p + ".carries", o.Node("carries"), {"name", "model"});
       r.carried_name = k.Required<std::string>("name");
       claim(p + ".carries.name", r.carried_name);
       r.carried_model = k.Required<std::string>("model");
@@ -304,7 +327,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
     r.path_speed_mps = o.Positive("path_speed_mps", r.path_speed_mps);
     r.path_yaw_rate_radps = o.Positive("path_yaw_rate_radps", r.path_yaw_rate_radps);
     if (o.Has("motor")) {
-      Fields m(path, p + ".motor", o.Node("motor"));
+      Fields m(path, p + ".motor", o.Node("motor"), {"time_constant_s", "max_wheel_speed_radps"});
       r.motor.time_constant_s = m.Positive("time_constant_s", r.motor.time_constant_s);
       r.motor.max_wheel_speed_radps = m.Positive("max_wheel_speed_radps", r.motor.max_wheel_speed_radps);
     }
@@ -316,7 +339,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
   if (!crit.IsSequence() || crit.size() == 0) f.Fail("criteria", "expected a non-empty list");
   for (size_t i = 0; i < crit.size(); ++i) {
     const std::string p = "criteria[" + std::to_string(i) + "]";
-    Fields k(path, p, crit[i]);
+    Fields k(path, p, crit[i], {"metric", "op", "threshold", "reference"});
     CriterionConfig cc;
     cc.metric = k.Required<std::string>("metric");
     cc.op = k.Required<std::string>("op");
@@ -333,8 +356,8 @@ std::string ResolveModelFile(const ScenarioConfig& c, const std::string& model, 
     const fs::path p = fs::path(c.models_dir) / sub / (model + ".xml");
     if (fs::is_regular_file(p)) return p.string();
   }
-  throw ScenarioError(c.file, field, "unknown model '" + model + "' (no " + model + ".xml in " + c.models_dir +
-                                         "/furniture or /robots)");
+  throw ScenarioError(c.file, field, "unknown model '" + model + "' (neither " + c.models_dir + "/furniture/" + model +
+                                         ".xml nor " + c.models_dir + "/robots/" + model + ".xml exists)");
 }
 
 }  // namespace scenarios

@@ -1,7 +1,7 @@
 // The `testbed` command line:
 //   testbed run SCENARIO.yaml [--seeds N] [--ci] [--out DIR] [--gl osmesa|egl]
 //   testbed suite DIR [--ci] [--out DIR] [--gl osmesa|egl]      every *.yaml under DIR, one results table
-// Exit codes: 0 all criteria held, 1 a criterion failed, 2 bad input (nothing written).
+// Exit codes: 0 all criteria held, 1 a criterion failed, 2 bad input (nothing written), 3 internal error.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -137,27 +137,32 @@ void PrintTable(const std::vector<ScenarioSummary>& all) {
 int main(int argc, char** argv) {
   CLI::App app{"Simulation-backed integration testbed for assistive and industrial mobile robots"};
   app.require_subcommand(1);
-  std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa";
+  std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa", log_level = "info";
   int seeds = 0, save_frames = 0;
   bool ci = false;
   auto* run = app.add_subcommand("run", "run one scenario");
   run->add_option("scenario", scenario_file, "scenario YAML")->required();
-  run->add_option("--seeds", seeds, "number of seeds (default: the scenario's `seeds`)")->check(CLI::PositiveNumber);
+  run->add_option("--seeds", seeds, "number of seeds (default: the scenario's `seeds`)")->check(CLI::Range(1, 100000));
   auto* suite = app.add_subcommand("suite", "run every scenario under a folder and print a results table");
   suite->add_option("dir", suite_dir, "folder of scenario YAML files")->required();
   for (auto* sub : {run, suite}) {
     sub->add_option("--out", out_dir, "output folder (default: out/<scenario name>)");
     sub->add_option("--save-frames", save_frames, "write every K-th camera frame of the first seed to DIR/frames")
         ->check(CLI::NonNegativeNumber);
+    sub->add_option("--log-level", log_level, "info (default) or debug (per-frame measurements and tracks)")
+        ->check(CLI::IsMember({"info", "debug"}));
     sub->add_flag("--ci", ci, "use the scenario's `ci_seeds` (same criteria, fewer seeds)");
     sub->add_option("--gl", gl_name, "rendering backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "testbed: " << e.what() << " (see testbed --help)\n";
+    return 2;
   }
+
+  spdlog::set_level(log_level == "debug" ? spdlog::level::debug : spdlog::level::info);
 
   std::vector<std::string> files;
   if (run->parsed()) {
@@ -203,5 +208,9 @@ int main(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Not the user's input: a broken invariant or the system (GL, disk). Finished seeds stay in DIR.partial.
+    std::cerr << "testbed: internal error: " << e.what() << "\n";
+    return 3;
   }
 }

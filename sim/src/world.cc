@@ -5,6 +5,23 @@
 
 namespace sim {
 
+namespace {
+
+// MuJoCo's messages span several lines; the CLI promises one.
+std::string OneLine(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::string out;
+  for (char c : s) {
+    if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
 ModelPtr CompileMjcf(const std::string& xml, const std::string& label) {
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -17,17 +34,36 @@ ModelPtr CompileMjcf(const std::string& xml, const std::string& label) {
   std::array<char, 1024> err{};
   mjModel* m = mj_loadXML(name, &vfs, err.data(), static_cast<int>(err.size()));
   mj_deleteVFS(&vfs);
-  if (!m) throw SceneError(label, "MJCF", std::string("MuJoCo cannot compile it: ") + err.data());
+  if (!m) throw SceneError(label, "MJCF", "MuJoCo cannot compile it: " + OneLine(err.data()));
   if (err[0] != '\0') {
     std::string w = err.data();
     mj_deleteModel(m);
-    throw SceneError(label, "MJCF", "MuJoCo compiled it with a warning: " + w);
+    throw SceneError(label, "MJCF", "MuJoCo compiled it with a warning: " + OneLine(w));
   }
   return ModelPtr(m);
 }
 
 World::World(const SceneSpec& spec) : label_(spec.scene_file) {
-  model_ = CompileMjcf(ComposeScene(spec), spec.scene_file);
+  const std::string xml = ComposeScene(spec);  // its errors already name the right file
+  try {
+    model_ = CompileMjcf(xml, spec.scene_file);
+  } catch (const SceneError&) {
+    // The composed document's line numbers mean nothing to the user: find the source file that MuJoCo
+    // rejects on its own and report it with its own line numbers.
+    std::vector<std::string> files = {spec.scene_file};
+    for (const auto& s : spec.static_objects) files.push_back(s.model_file);
+    for (const auto& r : spec.robots) {
+      files.push_back(r.model_file);
+      if (!r.carried_model_file.empty()) files.push_back(r.carried_model_file);
+    }
+    for (const auto& f : files) {
+      std::array<char, 1024> err{};
+      mjModel* m = mj_loadXML(f.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
+      if (!m) throw SceneError(f, "MJCF", "MuJoCo cannot compile it: " + OneLine(err.data()));
+      mj_deleteModel(m);
+    }
+    throw;
+  }
   data_ = DataPtr(mj_makeData(model_.get()));
   instance_of_body_.resize(model_->nbody, -1);
   std::vector<bool> is_robot(model_->nbody, false);
