@@ -1,1 +1,12 @@
-# placeholder: filled in by the module's owner
+# Benchmarks, not tests: they print tables and ratios, nothing asserts on time.
+find_package(benchmark REQUIRED)
+
+# Frame pipeline at the reference's two input sizes and the real-time factor of furniture/two_chairs_swap,
+# printed beside the reference's execution-speed table (Table IV).
+add_executable(pipeline_bench pipeline_bench.cc)
+target_link_libraries(pipeline_bench PRIVATE testbed::scenarios testbed_warnings)
+target_compile_definitions(pipeline_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Micro-benchmarks of the deployable perception stages (Google Benchmark).
+add_executable(perception_micro_bench perception_micro_bench.cc)
+target_link_libraries(perception_micro_bench PRIVATE testbed::perception benchmark::benchmark testbed_warnings)

@@ -22,7 +22,7 @@ add_library(testbed::sim ALIAS testbed_sim)
 target_include_directories(testbed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_sim
   PUBLIC testbed_mujoco testbed::perception testbed::control testbed::common opencv_core
-  PRIVATE PkgConfig::OSMESA PkgConfig::TINYXML2 testbed_warnings)
+  PRIVATE PkgConfig::OSMESA PkgConfig::TINYXML2 opencv_imgproc testbed_warnings)
 if(TESTBED_WITH_EGL)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
   target_link_libraries(testbed_sim PRIVATE PkgConfig::EGL)

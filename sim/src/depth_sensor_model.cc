@@ -1,7 +1,7 @@
 #include "sim/depth_sensor_model.h"
 
 #include <cmath>
-#include <random>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 namespace sim {
@@ -15,74 +15,76 @@ DepthNoiseKind ParseDepthNoiseKind(const std::string& name) {
 
 namespace {
 
-// Largest depth jump to a 4-neighbour, signed: > 0 when a neighbour is farther (this pixel is the
-// near side of an edge), < 0 when a neighbour is nearer (far side).
-float EdgeJump(const cv::Mat& d, int r, int c) {
-  const float z = d.at<float>(r, c);
-  float far_jump = 0.0f, near_jump = 0.0f;
-  const int dr[4] = {-1, 1, 0, 0}, dc[4] = {0, 0, -1, 1};
-  for (int k = 0; k < 4; ++k) {
-    const int rr = r + dr[k], cc = c + dc[k];
-    if (rr < 0 || cc < 0 || rr >= d.rows || cc >= d.cols) continue;
-    const float zn = d.at<float>(rr, cc);
-    if (zn <= 0.0f) continue;
-    far_jump = std::max(far_jump, zn - z);
-    near_jump = std::max(near_jump, z - zn);
-  }
-  return near_jump > far_jump ? -near_jump : far_jump;
+// Whole-image operations (OpenCV), so a 640x480 frame costs a few milliseconds rather than a per-pixel
+// loop with std:: distributions.
+
+struct Edges {
+  cv::Mat far_jump;   // how much farther the farthest 4-neighbour is (> 0: this is the near side of an edge)
+  cv::Mat near_jump;  // how much nearer the nearest 4-neighbour is (> 0: this is the far side)
+};
+
+Edges FindEdges(const cv::Mat& z) {
+  const cv::Mat cross = cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3));
+  cv::Mat zmax, zmin, z_no_holes = z.clone();
+  z_no_holes.setTo(1e6f, z <= 0.0f);  // holes are not a nearer neighbour
+  cv::dilate(z, zmax, cross);
+  cv::erode(z_no_holes, zmin, cross);
+  Edges e;
+  e.far_jump = zmax - z;
+  e.near_jump = z - zmin;
+  e.far_jump.setTo(0.0f, z <= 0.0f);
+  e.near_jump.setTo(0.0f, z <= 0.0f);
+  return e;
 }
 
-void TimeOfFlight(const cv::Mat& in, const TimeOfFlightDepthConfig& c, std::mt19937_64& rng, cv::Mat* out) {
-  std::normal_distribution<float> gauss(0.0f, 1.0f);
-  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  for (int r = 0; r < in.rows; ++r) {
-    for (int col = 0; col < in.cols; ++col) {
-      float z = in.at<float>(r, col);
-      float& o = out->at<float>(r, col);
-      if (z <= 0.0f || z < c.min_range_m || z > c.max_range_m || uni(rng) < c.dropout_rate) {
-        o = 0.0f;
-        continue;
-      }
-      const float jump = EdgeJump(in, r, col);
-      if (std::abs(jump) > c.edge_jump_m && uni(rng) < c.flying_pixel_rate) {
-        z += uni(rng) * jump;  // mixed pixel: somewhere between the two surfaces
-      }
-      o = z + static_cast<float>(c.sigma_base_m + c.sigma_per_m * z) * gauss(rng);
-    }
-  }
+cv::Mat Uniform(cv::RNG& rng, cv::Size size) {
+  cv::Mat u(size, CV_32FC1);
+  rng.fill(u, cv::RNG::UNIFORM, 0.0f, 1.0f);
+  return u;
 }
 
-void ActiveStereo(const cv::Mat& in, const ActiveStereoDepthConfig& c, double focal_px, std::mt19937_64& rng,
-                  cv::Mat* out) {
-  std::normal_distribution<float> gauss(0.0f, 1.0f);
-  std::uniform_real_distribution<float> uni(0.0f, 1.0f);
-  const float k = static_cast<float>(c.sigma_disparity_px / (focal_px * c.baseline_m));
-  cv::Mat invalid = cv::Mat::zeros(in.size(), CV_8U);
-  for (int r = 0; r < in.rows; ++r) {
-    for (int col = 0; col < in.cols; ++col) {
-      // The far side of an edge is seen by one imager only: no match there.
-      if (EdgeJump(in, r, col) < -c.edge_jump_m) {
-        for (int dc = -c.edge_invalid_px; dc <= c.edge_invalid_px; ++dc) {
-          const int cc = col + dc;
-          if (cc >= 0 && cc < in.cols && in.at<float>(r, cc) > in.at<float>(r, col) - c.edge_jump_m) {
-            invalid.at<uint8_t>(r, cc) = 1;
-          }
-        }
-      }
-    }
-  }
-  for (int r = 0; r < in.rows; ++r) {
-    for (int col = 0; col < in.cols; ++col) {
-      const float z = in.at<float>(r, col);
-      float& o = out->at<float>(r, col);
-      if (z <= 0.0f || z < c.min_range_m || z > c.max_range_m || invalid.at<uint8_t>(r, col) ||
-          uni(rng) < c.dropout_rate) {
-        o = 0.0f;
-      } else {
-        o = z + k * z * z * gauss(rng);
-      }
-    }
-  }
+cv::Mat Gaussian(cv::RNG& rng, cv::Size size) {
+  cv::Mat n(size, CV_32FC1);
+  rng.fill(n, cv::RNG::NORMAL, 0.0f, 1.0f);
+  return n;
+}
+
+cv::Mat InRange(const cv::Mat& z, double lo, double hi) { return (z > 0.0f) & (z >= lo) & (z <= hi); }
+
+cv::Mat TimeOfFlight(const cv::Mat& z_exact, const TimeOfFlightDepthConfig& c, cv::RNG& rng) {
+  const cv::Size size = z_exact.size();
+  cv::Mat z = z_exact.clone();
+  const cv::Mat valid = InRange(z_exact, c.min_range_m, c.max_range_m) & (Uniform(rng, size) >= c.dropout_rate);
+  // Mixed ("flying") pixels: at a depth edge, part of the return comes from the other surface.
+  const Edges e = FindEdges(z_exact);
+  cv::Mat jump = e.far_jump.clone();
+  cv::Mat nearer = e.near_jump > e.far_jump;
+  cv::Mat neg_near = -e.near_jump;
+  neg_near.copyTo(jump, nearer);
+  const cv::Mat mixed = (cv::abs(jump) > c.edge_jump_m) & (Uniform(rng, size) < c.flying_pixel_rate);
+  cv::Mat shift = Uniform(rng, size).mul(jump);
+  cv::add(z, shift, z, mixed);
+  const cv::Mat sigma = c.sigma_base_m + c.sigma_per_m * z;
+  z += sigma.mul(Gaussian(rng, size));
+  z.setTo(0.0f, ~valid);
+  return z;
+}
+
+cv::Mat ActiveStereo(const cv::Mat& z_exact, const ActiveStereoDepthConfig& c, double focal_px, cv::RNG& rng) {
+  const cv::Size size = z_exact.size();
+  // The far side of an edge is seen by one imager only: no match within edge_invalid_px of a nearer
+  // surface along the baseline (image rows).
+  cv::Mat z_no_holes = z_exact.clone(), row_min;
+  z_no_holes.setTo(1e6f, z_exact <= 0.0f);
+  const cv::Mat row = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * c.edge_invalid_px + 1, 1));
+  cv::erode(z_no_holes, row_min, row);
+  const cv::Mat shadow = (z_exact - row_min) > c.edge_jump_m;
+  const cv::Mat valid = InRange(z_exact, c.min_range_m, c.max_range_m) & ~shadow &
+                        (Uniform(rng, size) >= c.dropout_rate);
+  const double k = c.sigma_disparity_px / (focal_px * c.baseline_m);
+  cv::Mat z = z_exact + (k * z_exact.mul(z_exact)).mul(Gaussian(rng, size));
+  z.setTo(0.0f, ~valid);
+  return z;
 }
 
 }  // namespace
@@ -91,14 +93,9 @@ cv::Mat ApplyDepthNoise(const cv::Mat& depth_exact, const DepthNoiseConfig& conf
                         uint64_t seed) {
   CV_Assert(depth_exact.type() == CV_32FC1);
   if (config.kind == DepthNoiseKind::kNone) return depth_exact.clone();
-  cv::Mat out(depth_exact.size(), CV_32FC1);
-  std::mt19937_64 rng(seed);
-  if (config.kind == DepthNoiseKind::kTimeOfFlight) {
-    TimeOfFlight(depth_exact, config.tof, rng, &out);
-  } else {
-    ActiveStereo(depth_exact, config.stereo, focal_px, rng, &out);
-  }
-  return out;
+  cv::RNG rng(seed);
+  return config.kind == DepthNoiseKind::kTimeOfFlight ? TimeOfFlight(depth_exact, config.tof, rng)
+                                                       : ActiveStereo(depth_exact, config.stereo, focal_px, rng);
 }
 
 }  // namespace sim
