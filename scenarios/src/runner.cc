@@ -60,7 +60,7 @@ struct ScenarioRunner::Impl {
     common::PlanarPose estimate;
   };
 
-  const ScenarioConfig& config;
+  const ScenarioConfig config;  // a copy: the caller may change or drop its own after construction
   sim::World world;
   sim::OffscreenRenderer renderer;
   int camera_id = -1;
@@ -122,7 +122,7 @@ struct ScenarioRunner::Impl {
     estimator = std::make_unique<perception::KeypointPoseEstimator>(class_models, c.estimator);
     detector = std::make_unique<sim::SimulatedKeypointDetector>(detectable, class_models, c.detector);
 
-    for (const auto& rc : c.robots) {
+    for (const auto& rc : config.robots) {  // robots point into our copy
       Robot r;
       r.config = &rc;
       r.drive = std::make_unique<sim::SimulatedOmniDrive>(world, rc.name, rc.motor);

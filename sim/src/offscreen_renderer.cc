@@ -104,6 +104,8 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::Render(const mjData* data, int camera_id, bool segmentation) {
+  // Several renderers may share the process's one GL context: bind this one's framebuffer each time.
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   camera_.fixedcamid = camera_id;
   scene_.flags[mjRND_SEGMENT] = segmentation;
   scene_.flags[mjRND_IDCOLOR] = segmentation;

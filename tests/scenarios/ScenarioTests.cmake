@@ -9,3 +9,11 @@ gtest_discover_tests(scenario_config_test TEST_PREFIX "scenarios.")
 add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+
+# Scoring on synthetic records, and the runner end to end on a short scenario (OSMesa).
+foreach(name scoring_test runner_test)
+  add_executable(${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.cc)
+  target_link_libraries(${name} PRIVATE testbed::scenarios GTest::gtest_main testbed_warnings)
+  target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} TEST_PREFIX "scenarios.")
+endforeach()
