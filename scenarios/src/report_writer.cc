@@ -1015,7 +1015,7 @@ class ReportPage {
     p.x_label = "x (m)";
     p.y_label = "y (m)";
     p.equal_aspect = true;
-    p.background_fragment = background_;
+    p.background_fragment = r.scene_svg.empty() ? background_ : r.scene_svg;
     p.empty_message = "no trajectory recorded";
     bool any_goal = false;
     for (const ObjectTrajectory& o : r.objects) {

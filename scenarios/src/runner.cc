@@ -164,6 +164,23 @@ struct ScenarioRunner::Impl {
                         "100 draws all made furniture interpenetrate; widen or separate the ranges");
   }
 
+  // The seed's static furniture, top down, for the report: one grey rectangle per instance.
+  std::string StaticFurnitureSvg() const {
+    std::string svg;
+    for (const auto& o : config.static_objects) {
+      const Eigen::Vector4d f = world.FootprintOf(o.name);
+      const common::PlanarPose p = world.BodyPlanarPose(world.BodyId(o.name));
+      const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+      svg += "<polygon fill=\"#9aa1ab\" fill-opacity=\"0.35\" stroke=\"#6b7280\" stroke-width=\"0.01\" points=\"";
+      const double xs[4] = {f[0], f[2], f[2], f[0]}, ys[4] = {f[1], f[1], f[3], f[3]};
+      for (int i = 0; i < 4; ++i) {
+        svg += fmt::format("{:.3f},{:.3f} ", p.x + c * xs[i] - s * ys[i], p.y + s * xs[i] + c * ys[i]);
+      }
+      svg += "\"><title>" + o.name + "</title></polygon>\n";
+    }
+    return svg;
+  }
+
   void Bind(Robot& r, const std::vector<perception::Track>& tracks, double stamp, const std::vector<Robot>& all) {
     auto alive = [&](int id) {
       for (const auto& t : tracks) {
@@ -216,6 +233,7 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
   RunRecord run;
   run.seed = seed;
   s.PlaceObjects(seed);
+  run.scene_svg = s.StaticFurnitureSvg();
   perception::ConstantVelocityTracker tracker(c.tracker);
   perception::StageTimer timer;
   for (auto& r : s.robots) {

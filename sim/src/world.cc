@@ -184,6 +184,37 @@ perception::KeypointModel World::KeypointModelOf(const std::string& instance, co
   return km;
 }
 
+Eigen::Vector4d World::FootprintOf(const std::string& instance) const {
+  const int body = BodyId(instance);
+  const Eigen::Isometry3d X_object_world = BodyPose(body).inverse();
+  Eigen::Vector4d f(1e9, 1e9, -1e9, -1e9);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (InstanceOfBody(model_->geom_bodyid[g]) != body) continue;
+    Eigen::Isometry3d X_world_geom = Eigen::Isometry3d::Identity();
+    const mjtNum* p = data_->geom_xpos + 3 * g;
+    const mjtNum* R = data_->geom_xmat + 9 * g;
+    X_world_geom.translation() << p[0], p[1], p[2];
+    X_world_geom.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
+    const Eigen::Isometry3d X_object_geom = X_object_world * X_world_geom;
+    const mjtNum* size = model_->geom_size + 3 * g;
+    std::vector<Eigen::Vector3d> corners;
+    if (model_->geom_type[g] == mjGEOM_BOX) {
+      for (int i = 0; i < 8; ++i) {
+        corners.push_back(X_object_geom * Eigen::Vector3d((i & 1 ? 1 : -1) * size[0], (i & 2 ? 1 : -1) * size[1],
+                                                          (i & 4 ? 1 : -1) * size[2]));
+      }
+    } else {  // bounding sphere: generous for thin geoms, exact enough for a plot
+      const Eigen::Vector3d c = X_object_geom.translation();
+      const double r = model_->geom_rbound[g];
+      corners = {c + Eigen::Vector3d(r, r, 0), c - Eigen::Vector3d(r, r, 0)};
+    }
+    for (const auto& c : corners) {
+      f = Eigen::Vector4d(std::min(f[0], c.x()), std::min(f[1], c.y()), std::max(f[2], c.x()), std::max(f[3], c.y()));
+    }
+  }
+  return f;
+}
+
 Eigen::Vector3d World::SitePosition(int site) const {
   const mjtNum* p = data_->site_xpos + 3 * site;
   return {p[0], p[1], p[2]};

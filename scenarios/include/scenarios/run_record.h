@@ -44,6 +44,8 @@ struct RunRecord {
   std::map<std::string, double> metrics;  // flat name -> number, units in the names (..._m, ..._deg, ..._s)
   std::vector<ObjectTrajectory> objects;  // scored objects only
   std::vector<StageTiming> timings;
+  // Static furniture of this seed as an SVG fragment in world metres (y up), drawn under the top view.
+  std::string scene_svg;
 };
 
 // One pass criterion of a scenario: metric OP threshold.

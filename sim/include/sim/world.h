@@ -64,6 +64,10 @@ class World {
   perception::KeypointModel KeypointModelOf(const std::string& instance, const std::string& class_name) const;
   Eigen::Vector3d SitePosition(int site) const;
 
+  // Footprint of an instance on the floor: the bounding rectangle of its geoms in its own frame,
+  // (min x, min y, max x, max y) in metres. For top-view plots.
+  Eigen::Vector4d FootprintOf(const std::string& instance) const;
+
   // Robot joint and actuator indices (x, y, yaw).
   struct RobotHandles {
     int qpos_adr[3];
