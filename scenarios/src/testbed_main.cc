@@ -93,7 +93,16 @@ ScenarioSummary RunScenario(const ScenarioConfig& c, sim::GlContext& gl, int see
       fs::create_directories(partial / "frames");
       hook = FrameWriter(partial / "frames", save_frames_every);
     }
-    RunRecord r = runner.RunSeed(seed, hook);
+    RunRecord r;
+    try {
+      r = runner.RunSeed(seed, hook);
+    } catch (const std::exception& e) {
+      // One seed going wrong (an unplaceable draw, a broken invariant) fails that seed, not the others.
+      r = RunRecord{};
+      r.seed = seed;
+      r.completed = false;
+      r.failure_reason = e.what();
+    }
     AppendRunJsonl((partial / "runs.jsonl").string(), r);
     for (const auto& o : r.objects) {
       const fs::path base = partial / "trajectories" / ("seed" + std::to_string(seed) + "_" + o.object_name);
