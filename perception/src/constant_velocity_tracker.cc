@@ -20,6 +20,8 @@ ConstantVelocityTracker::ConstantVelocityTracker(TrackerConfig config) : config_
   require(c.gate_base_m > 0.0, "gate_base_m", "> 0", c.gate_base_m);
   require(c.gate_max_m >= c.gate_base_m, "gate_max_m", ">= gate_base_m", c.gate_max_m);
   require(c.yaw_gate_base_rad > 0.0, "yaw_gate_base_rad", "> 0", c.yaw_gate_base_rad);
+  require(c.full_quality_inliers >= 1, "full_quality_inliers", ">= 1", c.full_quality_inliers);
+  require(c.coast_yaw_rate_decay_s > 0.0, "coast_yaw_rate_decay_s", "> 0", c.coast_yaw_rate_decay_s);
   require(c.max_yaw_rate_radps >= 0.0, "max_yaw_rate_radps", ">= 0", c.max_yaw_rate_radps);
   require(c.confirm_hits >= 1, "confirm_hits", ">= 1", c.confirm_hits);
   require(c.max_missed_frames >= 0, "max_missed_frames", ">= 0", c.max_missed_frames);
@@ -57,12 +59,15 @@ void ConstantVelocityTracker::Predict(Filter& f, double dt) const {
   f.P = F * f.P * F.transpose() + Q;
 }
 
-void ConstantVelocityTracker::Correct(Filter& f, const common::PlanarPose& z) const {
+void ConstantVelocityTracker::Correct(Filter& f, const common::PlanarPose& z, int num_inliers) const {
   Eigen::Matrix<double, 3, 6> H = Eigen::Matrix<double, 3, 6>::Zero();
   H.leftCols<3>().setIdentity();
-  const Eigen::Vector3d R_diag(config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
-                               config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
-                               config_.meas_sigma_yaw_rad * config_.meas_sigma_yaw_rad);
+  const double quality = num_inliers > 0 && num_inliers < config_.full_quality_inliers
+                             ? static_cast<double>(config_.full_quality_inliers) / num_inliers
+                             : 1.0;  // variance scale
+  const Eigen::Vector3d R_diag(quality * config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
+                               quality * config_.meas_sigma_xy_m * config_.meas_sigma_xy_m,
+                               quality * config_.meas_sigma_yaw_rad * config_.meas_sigma_yaw_rad);
   // The yaw innovation is taken the short way round so crossing +-pi is a small correction.
   const Eigen::Vector3d innovation(z.x - f.x(0), z.y - f.x(1), common::AngleDiff(z.yaw, f.x(2)));
   const Eigen::Matrix3d S = H * f.P * H.transpose() + Eigen::Matrix3d(R_diag.asDiagonal());
@@ -129,7 +134,7 @@ const std::vector<Track>& ConstantVelocityTracker::Update(double stamp,
     if (track_matched[t] || meas_matched[m]) continue;
     track_matched[t] = meas_matched[m] = true;
     Filter& f = filters_[t];
-    Correct(f, measurements[m].pose);
+    Correct(f, measurements[m].pose, measurements[m].num_inliers);
     Track& track = tracks_[t];
     const int votes = ++f.class_votes[measurements[m].class_name];
     if (votes > f.class_votes[track.class_name]) track.class_name = measurements[m].class_name;
@@ -139,6 +144,9 @@ const std::vector<Track>& ConstantVelocityTracker::Update(double stamp,
     track.last_update_stamp = stamp;
   }
 
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    if (!track_matched[t] && dt > 0.0) filters_[t].x(5) *= std::exp(-dt / config_.coast_yaw_rate_decay_s);
+  }
   for (size_t t = tracks_.size(); t-- > 0;) {
     if (track_matched[t] || ++tracks_[t].missed_frames <= config_.max_missed_frames) continue;
     tracks_.erase(tracks_.begin() + static_cast<std::ptrdiff_t>(t));

@@ -12,6 +12,10 @@ void Validate(const DepthLiftingConfig& config) {
     throw std::invalid_argument("DepthLiftingConfig.window_radius_px: expected >= 0, got " +
                                 std::to_string(config.window_radius_px));
   }
+  if (!(config.front_surface_m >= 0.0)) {
+    throw std::invalid_argument("DepthLiftingConfig.front_surface_m: expected >= 0, got " +
+                                std::to_string(config.front_surface_m));
+  }
   if (!(config.min_depth_m >= 0.0) || !(config.max_depth_m > config.min_depth_m)) {
     throw std::invalid_argument("DepthLiftingConfig.min_depth_m/max_depth_m: expected 0 <= min < max, got " +
                                 std::to_string(config.min_depth_m) + " and " + std::to_string(config.max_depth_m));
@@ -43,6 +47,10 @@ std::optional<Eigen::Vector3d> LiftKeypoint(const cv::Mat& depth, const CameraIn
     }
   }
   if (valid.empty()) return std::nullopt;
+  if (config.front_surface_m > 0.0) {
+    const float front = *std::min_element(valid.begin(), valid.end()) + static_cast<float>(config.front_surface_m);
+    valid.erase(std::remove_if(valid.begin(), valid.end(), [front](float z) { return z > front; }), valid.end());
+  }
 
   const size_t mid = valid.size() / 2;
   std::nth_element(valid.begin(), valid.begin() + mid, valid.end());

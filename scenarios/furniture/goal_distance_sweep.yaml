@@ -23,7 +23,7 @@ robots:
     model: omnibot
     carries: {name: mobile_chair, model: chair}
     start: {x: [-0.6, -0.2], y: [-1.0, -0.6], yaw_deg: [30, 50]}
-    goal: {x: [-0.6, 2.3], y: [-0.2, 1.9], yaw_deg: [-120, 120]}
+    goal: {x: [0.0, 2.5], y: [0.0, 2.1], yaw_deg: [-120, 120]}
 scoring: {success_position_tolerance_m: 0.10, success_yaw_tolerance_deg: 9.4, settle_s: 3.0}
 criteria:
   - {metric: success_rate_near_goals, op: ">=", threshold: 0.9, reference: "Sec. V-B4: 90% success; the failure was far from the camera"}

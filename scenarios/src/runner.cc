@@ -297,7 +297,9 @@ RunRecord ScenarioRunner::RunSeed(int seed, const FrameHook& hook) {
       }
       const auto estimates = s.estimator->Estimate(rgbd, calibration, detections, &timer);
       std::vector<perception::PoseMeasurement> measurements;
-      for (const auto& e : estimates) measurements.push_back({e.class_name, e.score, e.pose});
+      for (const auto& e : estimates) {
+        measurements.push_back({e.class_name, e.score, e.pose, static_cast<int>(e.inlier_keypoint_ids.size())});
+      }
       std::vector<perception::Track> tracks;
       {
         perception::StageTimer::ScopedStage st(&timer, "tracking");

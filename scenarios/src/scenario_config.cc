@@ -150,11 +150,12 @@ void ReadPerception(Fields f, perception::KeypointPoseEstimatorConfig* e, percep
     if (e->registration.min_inliers < 3) r.Fail(r.Path("min_inliers"), "must be >= 3");
   }
   if (f.Has("lifting")) {
-    Fields l(f.file(), f.Path("lifting"), f.Node("lifting"), {"window_radius_px", "min_depth_m", "max_depth_m"});
+    Fields l(f.file(), f.Path("lifting"), f.Node("lifting"), {"window_radius_px", "min_depth_m", "max_depth_m", "front_surface_m"});
     l.Optional("window_radius_px", &e->lifting.window_radius_px);
     if (e->lifting.window_radius_px < 0) l.Fail(l.Path("window_radius_px"), "must be >= 0");
     e->lifting.min_depth_m = l.NonNegative("min_depth_m", e->lifting.min_depth_m);
     e->lifting.max_depth_m = l.Positive("max_depth_m", e->lifting.max_depth_m);
+    e->lifting.front_surface_m = l.NonNegative("front_surface_m", e->lifting.front_surface_m);
   }
   e->min_keypoint_score = f.Rate("min_keypoint_score", e->min_keypoint_score);
   e->max_tilt_rad = common::DegToRad(f.Positive("max_tilt_deg", common::RadToDeg(e->max_tilt_rad)));

@@ -138,7 +138,9 @@ TEST(ConstantVelocityTracker, CrossingObjectsKeepDistinctIds) {
 }
 
 TEST(ConstantVelocityTracker, DeletesAfterMaxMissedFrames) {
-  ConstantVelocityTracker tracker;  // max_missed_frames = 60
+  TrackerConfig config;
+  config.max_missed_frames = 60;
+  ConstantVelocityTracker tracker(config);
   for (int k = 0; k < 5; ++k) tracker.Update(k * kDt, {Measure("sofa", 0.0, 0.0, 0.0)});
   int k = 5;
   for (int miss = 1; miss <= 60; ++miss, ++k) ASSERT_EQ(tracker.Update(k * kDt, {}).size(), 1u) << miss;
@@ -207,6 +209,39 @@ TEST(ConstantVelocityTracker, YawGateRejectsWrongHeadingNearby) {
   // A modest heading change is accepted.
   tracker.Update(6 * kDt, {Measure("chair", 0.0, 0.0, 0.3)});
   EXPECT_EQ(tracker.tracks()[0].missed_frames, 0);
+}
+
+TEST(ConstantVelocityTracker, YawRateDecaysWhileCoastingButVelocityIsKept) {
+  ConstantVelocityTracker tracker;
+  // Turning at 0.4 rad/s while driving at 0.3 m/s along x.
+  for (int k = 0; k < 60; ++k) {
+    const double t = k * kDt;
+    tracker.Update(t, {Measure("chair", 0.3 * t, 0.0, 0.4 * t)});
+  }
+  const double yaw_rate_seen = tracker.tracks()[0].yaw_rate;
+  ASSERT_NEAR(yaw_rate_seen, 0.4, 0.05);
+  const double t_last = 59 * kDt, x_last = tracker.tracks()[0].pose.x;
+  // Three seconds unseen: the yaw rate has decayed (time constant 1 s), the linear velocity has not.
+  for (int k = 1; k <= 45; ++k) tracker.Update(t_last + k * kDt, {});
+  const Track& coasted = tracker.tracks()[0];
+  EXPECT_LT(std::abs(coasted.yaw_rate), 0.1 * yaw_rate_seen);
+  EXPECT_NEAR(coasted.vx, 0.3, 0.03);
+  EXPECT_NEAR(coasted.pose.x, x_last + 0.3 * 3.0, 0.1);
+  // Integrated over the occlusion, the heading moved by about rate * tau (0.4 rad), not rate * 3 s (1.2 rad).
+  EXPECT_LT(common::AngleDiff(coasted.pose.yaw, 0.4 * t_last), 0.6);
+}
+
+TEST(ConstantVelocityTracker, PosesFromFewKeypointsCountLess) {
+  auto pull = [](int inliers) {
+    ConstantVelocityTracker tracker;
+    for (int k = 0; k < 30; ++k) tracker.Update(k * kDt, {Measure("chair", 0.0, 0.0, 0.0)});
+    PoseMeasurement m = Measure("chair", 0.2, 0.0, 0.0);
+    m.num_inliers = inliers;
+    tracker.Update(30 * kDt, {m});
+    return tracker.tracks()[0].pose.x;
+  };
+  EXPECT_GT(pull(10), 1.5 * pull(4));  // a 4-keypoint pose moves the estimate much less than a 10-keypoint one
+  EXPECT_DOUBLE_EQ(pull(0), pull(10));  // unknown support is treated as full quality
 }
 
 TEST(ConstantVelocityTracker, GateStopsGrowingAtGateMax) {

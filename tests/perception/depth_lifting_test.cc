@@ -41,9 +41,27 @@ TEST(DepthLifting, EvenCountMedianAveragesTheMiddlePair) {
   depth.at<float>(51, 51) = 10.0f;  // beyond max_depth alone, but only a window member here
   DepthLiftingConfig config;
   config.max_depth_m = 12.0;
+  config.front_surface_m = 0.0;  // plain window median
   const auto p = LiftKeypoint(depth, Kinect(), 50.0, 50.0, config);
   ASSERT_TRUE(p.has_value());
   EXPECT_NEAR(p->z(), 2.5, 1e-9);
+}
+
+TEST(DepthLifting, SilhouetteKeypointTakesTheObjectsDepthNotTheFloorBehind) {
+  // A seat corner seen from above: the lower two window rows and one more pixel are seat (2.62 m),
+  // the rest is the floor behind it (3.3 m). The plain median picks the floor.
+  cv::Mat depth = Depth(3.3f);
+  for (int row = 101; row <= 102; ++row) {
+    for (int col = 198; col <= 202; ++col) depth.at<float>(row, col) = 2.62f;
+  }
+  depth.at<float>(100, 200) = 2.63f;
+  DepthLiftingConfig plain;
+  plain.front_surface_m = 0.0;
+  EXPECT_NEAR(LiftKeypoint(depth, Kinect(), 200.0, 100.0, plain)->z(), 3.3, 1e-6);
+  EXPECT_NEAR(LiftKeypoint(depth, Kinect(), 200.0, 100.0, DepthLiftingConfig{})->z(), 2.62, 1e-6);
+  DepthLiftingConfig bad;
+  bad.front_surface_m = -0.1;
+  EXPECT_THROW(LiftKeypoint(depth, Kinect(), 200.0, 100.0, bad), std::invalid_argument);
 }
 
 TEST(DepthLifting, IgnoresZeroAndNanDepths) {

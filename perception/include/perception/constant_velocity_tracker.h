@@ -22,19 +22,28 @@ struct TrackerConfig {
   bool class_aware_association = true;  // a measurement only updates a track of its class (majority vote)
   double birth_min_score = 0.5;         // unmatched measurements below this do not start a track
   int confirm_hits = 3;                 // matched measurements (the birth one included) before a track is confirmed
-  int max_missed_frames = 60;           // deleted after more consecutive misses than this (4 s at 15 Hz)
+  int max_missed_frames = 75;           // deleted after more consecutive misses than this: 5 s at 15 Hz, a
+                                        // 3 s full occlusion plus the partial views around it that give no pose
   double accel_noise_mps2 = 0.5;        // white linear acceleration, per axis
   double yaw_accel_noise_radps2 = 1.0;  // white angular acceleration
   double meas_sigma_xy_m = 0.03;
   double meas_sigma_yaw_rad = 0.06;
   double initial_velocity_sigma_mps = 0.5;
   double initial_yaw_rate_sigma_radps = 0.5;
+  // A pose from few keypoints is less accurate: its measurement noise is scaled by
+  // sqrt(full_quality_inliers / num_inliers) when fewer keypoints support it.
+  int full_quality_inliers = 8;
+  // While a track goes unseen its yaw rate decays with this time constant: turns are short manoeuvres,
+  // and integrating a yaw rate over a 3 s occlusion would spin the estimate (linear velocity is kept,
+  // as in the reference's constant-velocity prediction).
+  double coast_yaw_rate_decay_s = 1.0;
 };
 
 struct PoseMeasurement {
   std::string class_name;
   double score = 0.0;
   common::PlanarPose pose;  // world frame
+  int num_inliers = 0;      // keypoints supporting the pose; 0: unknown, treated as full quality
 };
 
 struct Track {
@@ -71,7 +80,7 @@ class ConstantVelocityTracker {
   };
 
   void Predict(Filter& filter, double dt) const;
-  void Correct(Filter& filter, const common::PlanarPose& z) const;
+  void Correct(Filter& filter, const common::PlanarPose& z, int num_inliers) const;
   void Birth(double stamp, const PoseMeasurement& m);
 
   TrackerConfig config_;

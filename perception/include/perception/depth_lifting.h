@@ -15,6 +15,10 @@ struct DepthLiftingConfig {
   int window_radius_px = 2;  // median over a (2r+1)^2 window around the rounded pixel
   double min_depth_m = 0.3;  // sensor's near limit
   double max_depth_m = 8.0;  // sensor's far limit
+  // > 0: the median is taken over the window's front surface only (depths within this of the nearest),
+  // so a keypoint on an object's silhouette (a seat corner, the top of a back post) takes the object's
+  // depth rather than the floor's behind it. 0: plain window median.
+  double front_surface_m = 0.05;
 };
 
 // Throws std::invalid_argument naming the first bad field (window_radius_px >= 0,

@@ -14,7 +14,8 @@ namespace perception {
 
 struct RegistrationConfig {
   double noise_bound_m = 0.06;  // max residual of an inlier after alignment
-  int min_inliers = 3;          // >= 3 for a rigid transform
+  int min_inliers = 4;          // >= 3 for a rigid transform; 3 points fix a pose exactly and leave no
+                                // redundancy to expose a wrong one, so 4 by default
   int max_gnc_iterations = 100;
   double gnc_factor = 1.4;  // growth of the GNC control parameter per iteration, > 1
 };
