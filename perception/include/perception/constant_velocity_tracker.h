@@ -22,8 +22,9 @@ struct TrackerConfig {
   bool class_aware_association = true;  // a measurement only updates a track of its class (majority vote)
   double birth_min_score = 0.5;         // unmatched measurements below this do not start a track
   int confirm_hits = 3;                 // matched measurements (the birth one included) before a track is confirmed
-  int max_missed_frames = 75;           // deleted after more consecutive misses than this: 5 s at 15 Hz, a
-                                        // 3 s full occlusion plus the partial views around it that give no pose
+  int max_missed_frames = 90;           // deleted after more consecutive misses than this: 6 s at 15 Hz. In
+                                        // track_occluded_chair a 3 s full occlusion costs 5 s without a pose,
+                                        // counting the partial views on either side that give none
   double accel_noise_mps2 = 0.5;        // white linear acceleration, per axis
   double yaw_accel_noise_radps2 = 1.0;  // white angular acceleration
   double meas_sigma_xy_m = 0.03;
