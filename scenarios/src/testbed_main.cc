@@ -57,7 +57,7 @@ FrameHook FrameWriter(const fs::path& dir, int every) {
   return [dir, every, n = 0](const FrameView& f) mutable {
     if (n++ % every != 0) return;
     cv::Mat bgr;
-    cv::cvtColor(*&f.images->rgb, bgr, cv::COLOR_RGB2BGR);
+    cv::cvtColor(f.images->rgb, bgr, cv::COLOR_RGB2BGR);
     for (const auto& d : *f.detections) {
       cv::Point2d sum(0, 0);
       int k = 0;
