@@ -4,6 +4,8 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/ReportWriter.cmake)
+# Wheelchair scoring (detections, depth, MOT, semantic map, drift): plain data in, numbers out.
+include(${CMAKE_CURRENT_SOURCE_DIR}/WheelchairScoring.cmake)
 
 add_library(testbed_scenarios STATIC
   src/scenario_config.cc
@@ -12,12 +14,14 @@ add_library(testbed_scenarios STATIC
   src/dataset_config.cc
   src/dataset_scoring.cc
   src/dataset_runner.cc
+  src/wheelchair_config.cc
+  src/wheelchair_runner.cc
 )
 add_library(testbed::scenarios ALIAS testbed_scenarios)
 target_include_directories(testbed_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_scenarios
   PUBLIC testbed::sim testbed::perception testbed::control testbed::report testbed::dataset_export
-         testbed::label_report
+         testbed::label_report testbed::wheelchair_scoring testbed::wheelchair_report
   PRIVATE yaml-cpp spdlog::spdlog opencv_imgproc opencv_imgcodecs testbed_warnings)
 
 add_executable(testbed src/testbed_main.cc)

@@ -17,3 +17,11 @@ target_include_directories(testbed_label_report PUBLIC ${CMAKE_CURRENT_LIST_DIR}
 target_link_libraries(testbed_label_report
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE testbed::report testbed_warnings)
+
+# Report page of the wheelchair scenarios (wheelchair.json -> wheelchair.html), in report.html's style.
+add_library(testbed_wheelchair_report STATIC ${CMAKE_CURRENT_LIST_DIR}/src/wheelchair_report.cc)
+add_library(testbed::wheelchair_report ALIAS testbed_wheelchair_report)
+target_include_directories(testbed_wheelchair_report PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
+target_link_libraries(testbed_wheelchair_report
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE testbed::report testbed_warnings)

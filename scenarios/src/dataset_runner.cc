@@ -189,13 +189,13 @@ DatasetRunner::DatasetRunner(const DatasetScenarioConfig& config, sim::GlContext
   for (const auto& p : parts_) {
     spec.static_objects.push_back({"part_" + p, (fs::path(config_.models_dir) / "connectors" / (p + ".xml")).string()});
   }
-  sim::ArmSpec arm;
+  sim::ArticulatedSpec arm;
   arm.name = config_.arm_model;
   arm.model_file = (fs::path(config_.models_dir) / "robots" / (config_.arm_model + ".xml")).string();
   arm.base_position = {config_.arm_base_world.x(), config_.arm_base_world.y(), config_.arm_base_world.z()};
   arm.tool_name = config_.tool_model;
   arm.tool_model_file = (fs::path(config_.models_dir) / "sensors" / (config_.tool_model + ".xml")).string();
-  spec.arms.push_back(arm);
+  spec.articulated.push_back(arm);
   impl_->world = std::make_unique<sim::World>(spec);
   sim::World& w = *impl_->world;
   impl_->camera_id = w.CameraId(config_.tool_model + "/" + config_.camera_name);

@@ -1,5 +1,5 @@
 // The `testbed` command line:
-//   testbed run SCENARIO.yaml [--seeds N] [--ci] [--out DIR] [--gl osmesa|egl]
+//   testbed run SCENARIO.yaml [--seeds N] [--ci] [--out DIR] [--gl osmesa|egl]  (kind: run or wheelchair)
 //   testbed dataset SCENARIO.yaml [--ci] [--out DIR] [--gl osmesa|egl]   render + label a dataset (kind: dataset)
 //   testbed suite DIR [--ci] [--out DIR] [--gl osmesa|egl]      every *.yaml under DIR, one results table
 // Exit codes: 0 all criteria held, 1 a criterion failed, 2 bad input (nothing written), 3 internal error.
@@ -27,6 +27,8 @@
 #include "scenarios/runner.h"
 #include "scenarios/scenario_config.h"
 #include "scenarios/scoring.h"
+#include "scenarios/wheelchair_config.h"
+#include "scenarios/wheelchair_runner.h"
 
 namespace fs = std::filesystem;
 using namespace scenarios;
@@ -327,18 +329,24 @@ int main(int argc, char** argv) {
   // costs seconds, not the whole suite.
   std::vector<ScenarioConfig> configs;
   std::vector<DatasetScenarioConfig> datasets;
-  std::vector<std::pair<bool, size_t>> order;  // (is dataset, index)
+  std::vector<WheelchairScenarioConfig> wheelchairs;
+  enum class Kind { kRun, kDataset, kWheelchair };
+  std::vector<std::pair<Kind, size_t>> order;
   try {
     for (const auto& f : files) {
-      const bool is_dataset = ScenarioKind(f) == "dataset";
+      const std::string kind = ScenarioKind(f);
+      const bool is_dataset = kind == "dataset";
       if (run->parsed() && is_dataset) throw ScenarioError(f, "kind", "a dataset scenario: use `testbed dataset`");
       if (dataset->parsed() && !is_dataset) throw ScenarioError(f, "kind", "not a dataset scenario (kind: dataset): use `testbed run`");
       if (is_dataset) {
         datasets.push_back(LoadDatasetChecked(f));
-        order.push_back({true, datasets.size() - 1});
+        order.push_back({Kind::kDataset, datasets.size() - 1});
+      } else if (kind == "wheelchair") {
+        wheelchairs.push_back(LoadWheelchairScenario(f));
+        order.push_back({Kind::kWheelchair, wheelchairs.size() - 1});
       } else {
         configs.push_back(LoadChecked(f));
-        order.push_back({false, configs.size() - 1});
+        order.push_back({Kind::kRun, configs.size() - 1});
       }
     }
   } catch (const ScenarioError& e) {
@@ -353,14 +361,22 @@ int main(int argc, char** argv) {
       dataset_runners.push_back(std::make_unique<DatasetRunner>(d, gl, ci));
       dataset_runners.back()->Prepare();  // unreachable viewpoints, part out of view: exit 2, nothing written
     }
+    std::vector<std::unique_ptr<WheelchairRunner>> wheelchair_runners;
+    for (const auto& w : wheelchairs) wheelchair_runners.push_back(std::make_unique<WheelchairRunner>(w, gl));
     const bool single = run->parsed() || dataset->parsed();
     std::vector<ScenarioSummary> results;
-    for (const auto& [is_dataset, i] : order) {
-      const std::string name = is_dataset ? datasets[i].name : configs[i].name;
+    for (const auto& [kind, i] : order) {
+      const std::string name = kind == Kind::kDataset      ? datasets[i].name
+                               : kind == Kind::kWheelchair ? wheelchairs[i].name
+                                                           : configs[i].name;
       fs::path out = out_dir.empty() ? fs::path("out") / SafeName(name)
                                      : (single ? fs::path(out_dir) : fs::path(out_dir) / SafeName(name));
-      if (is_dataset) {
+      if (kind == Kind::kDataset) {
         results.push_back(RunDataset(datasets[i], *dataset_runners[i], out));
+      } else if (kind == Kind::kWheelchair) {
+        const auto& w = wheelchairs[i];
+        const int n = seeds > 0 ? seeds : (ci ? w.ci_seeds : w.seeds);
+        results.push_back(RunWheelchairScenario(w, *wheelchair_runners[i], n, out.string(), save_frames));
       } else {
         const auto& c = configs[i];
         const int n = seeds > 0 ? seeds : (ci ? c.ci_seeds : c.seeds);

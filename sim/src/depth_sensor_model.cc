@@ -83,6 +83,13 @@ cv::Mat ActiveStereo(const cv::Mat& z_exact, const ActiveStereoDepthConfig& c, d
                         (Uniform(rng, size) >= c.dropout_rate);
   const double k = c.sigma_disparity_px / (focal_px * c.baseline_m);
   cv::Mat z = z_exact + (k * z_exact.mul(z_exact)).mul(Gaussian(rng, size));
+  if (c.sigma_disparity_offset_px > 0.0) {
+    // One disparity offset for the whole frame: z' = f b / (f b / z + delta) = z / (1 + z delta / (f b)). Drawn only
+    // when enabled, so that scenes without it keep their noise sequence.
+    const double delta = rng.gaussian(c.sigma_disparity_offset_px);
+    cv::Mat denom = 1.0 + z * (delta / (focal_px * c.baseline_m));
+    z = z / denom;
+  }
   z.setTo(0.0f, ~valid);
   return z;
 }

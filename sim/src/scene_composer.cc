@@ -152,7 +152,7 @@ std::string ComposeScene(const SceneSpec& spec) {
     }
     wb->InsertEndChild(body);
   }
-  for (const auto& a : spec.arms) {
+  for (const auto& a : spec.articulated) {
     claim(a.name);
     XMLElement* body = CloneModelBody(a.model_file, a.name, &doc, asset, &assets_done, true, actuator);
     char buf[160];
@@ -173,7 +173,7 @@ std::string ComposeScene(const SceneSpec& spec) {
           stack.push_back(ch);
         }
       }
-      if (!mount) throw SceneError(a.model_file, "tool0", "an arm model needs a flange body named \"tool0\"");
+      if (!mount) throw SceneError(a.model_file, "tool0", "a tool needs a flange body named \"tool0\" in the arm model");
       mount->InsertEndChild(CloneModelBody(a.tool_model_file, a.tool_name, &doc, asset, &assets_done));
     }
     wb->InsertEndChild(body);

@@ -56,6 +56,10 @@ World::World(const SceneSpec& spec) : label_(spec.scene_file) {
       files.push_back(r.model_file);
       if (!r.carried_model_file.empty()) files.push_back(r.carried_model_file);
     }
+    for (const auto& a : spec.articulated) {
+      files.push_back(a.model_file);
+      if (!a.tool_model_file.empty()) files.push_back(a.tool_model_file);
+    }
     for (const auto& f : files) {
       std::array<char, 1024> err{};
       mjModel* m = mj_loadXML(f.c_str(), nullptr, err.data(), static_cast<int>(err.size()));
@@ -179,6 +183,32 @@ void World::SetRobotPose(const std::string& robot, const common::PlanarPose& pos
   for (int i = 0; i < 3; ++i) {
     data_->qpos[h.qpos_adr[i]] = q[i];
     data_->qvel[h.dof_adr[i]] = 0.0;
+  }
+}
+
+int World::FreeJointOf(const std::string& instance) const {
+  const int body = BodyId(instance);
+  for (int j = 0; j < model_->njnt; ++j) {
+    if (model_->jnt_type[j] == mjJNT_FREE && model_->jnt_bodyid[j] == body) return j;
+  }
+  throw SceneError(label_, instance, "has no free joint (not a free-base robot)");
+}
+
+void World::SetFreeBodyPose(const std::string& instance, const common::PlanarPose& pose) {
+  const int j = FreeJointOf(instance);
+  double* q = data_->qpos + model_->jnt_qposadr[j];
+  q[0] = pose.x;
+  q[1] = pose.y;
+  q[2] = 0.0;  // models put their origin on the floor (models/README.md)
+  q[3] = std::cos(pose.yaw / 2);
+  q[4] = 0.0;
+  q[5] = 0.0;
+  q[6] = std::sin(pose.yaw / 2);
+  // At rest, the rest of the robot's joints too: a seed must not inherit the previous seed's wheel spin.
+  for (int k = 0; k < model_->njnt; ++k) {
+    if (InstanceOfBody(model_->jnt_bodyid[k]) != InstanceOfBody(model_->jnt_bodyid[j])) continue;
+    const int dofs = model_->jnt_type[k] == mjJNT_FREE ? 6 : (model_->jnt_type[k] == mjJNT_BALL ? 3 : 1);
+    for (int d = 0; d < dofs; ++d) data_->qvel[model_->jnt_dofadr[k] + d] = 0.0;
   }
 }
 

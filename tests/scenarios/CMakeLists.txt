@@ -1,6 +1,7 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/ReportWriterTests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ScenarioTests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/RegressionScenarios.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/WheelchairScoringTests.cmake)
 
 # BOP / COCO / YOLO exporters on synthetic images, read back as their consumers would.
 add_executable(dataset_export_test ${CMAKE_CURRENT_LIST_DIR}/dataset_export_test.cc)

@@ -11,7 +11,7 @@ add_test(NAME scenarios.cli_bad_input
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
 # Scoring on synthetic records, and the runner end to end on a short scenario (OSMesa).
-foreach(name scoring_test runner_test dataset_scenario_test)
+foreach(name scoring_test runner_test dataset_scenario_test wheelchair_config_test)
   add_executable(${name} ${CMAKE_CURRENT_LIST_DIR}/${name}.cc)
   target_link_libraries(${name} PRIVATE testbed::scenarios GTest::gtest_main testbed_warnings)
   target_compile_definitions(${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -140,7 +140,9 @@ TEST(DatasetScoring, MissingLabelsCountAsZeroIoU) {
   EXPECT_DOUBLE_EQ(m.at("mask_iou_mean"), 0.75);
   EXPECT_DOUBLE_EQ(m.at("images"), 4);
   for (const auto& name : scenarios::DatasetMetricNames()) {
-    if (name.find("_ms_per_sample") == std::string::npos) EXPECT_TRUE(m.count(name)) << name;
+    if (name.find("_ms_per_sample") == std::string::npos) {
+      EXPECT_TRUE(m.count(name)) << name;
+    }
   }
 }
 

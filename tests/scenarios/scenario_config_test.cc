@@ -117,7 +117,8 @@ TEST_F(ScenarioConfigTest, ShippedScenariosLoad) {
   int n = 0;
   for (const auto& entry : fs::recursive_directory_iterator(SourcePath("scenarios"))) {
     if (entry.path().extension() != ".yaml") continue;
-    if (scenarios::ScenarioKind(entry.path().string()) == "dataset") continue;  // dataset_scenario_test.cc
+    const std::string kind = scenarios::ScenarioKind(entry.path().string());
+    if (kind == "dataset" || kind == "wheelchair") continue;  // dataset_scenario_test.cc, wheelchair_config_test.cc
     ++n;
     SCOPED_TRACE(entry.path().string());
     ScenarioConfig c;

@@ -22,13 +22,13 @@ sim::SceneSpec CellSpec() {
   sim::SceneSpec spec;
   spec.scene_file = SourcePath("scenes/dataset_cell.xml");
   spec.static_objects.push_back({"part_a0", SourcePath("models/connectors/a0.xml")});
-  sim::ArmSpec arm;
+  sim::ArticulatedSpec arm;
   arm.name = "ur5";
   arm.model_file = SourcePath("models/robots/ur5.xml");
   arm.base_position = {0.0, 0.0, 0.80};
   arm.tool_name = "d435_eye_in_hand";
   arm.tool_model_file = SourcePath("models/sensors/d435_eye_in_hand.xml");
-  spec.arms.push_back(arm);
+  spec.articulated.push_back(arm);
   return spec;
 }
 

@@ -173,6 +173,37 @@ TEST(DepthNoise, ActiveStereoNoiseGrowsWithDistanceSquared) {
   EXPECT_NEAR(sd_f / sd3, 0.5, 0.075);
 }
 
+// The frame-wide disparity offset moves a whole frame by one amount: the frame mean scatters across seeds with the
+// sigma the disparity model gives (z^2 * sigma_offset / (f b) for small offsets), which no per-frame median removes.
+TEST(DepthNoise, ActiveStereoDisparityOffsetShiftsWholeFramesBySigmaZSquared) {
+  DepthNoiseConfig c = Stereo();
+  c.stereo.dropout_rate = 0.0;
+  c.stereo.sigma_disparity_px = 0.0;
+  c.stereo.sigma_disparity_offset_px = 0.3;
+  const double z = 4.0, k = c.stereo.sigma_disparity_offset_px / (kFocalPx * c.stereo.baseline_m);
+  double s = 0, s2 = 0;
+  const int frames = 400;
+  for (int i = 0; i < frames; ++i) {
+    const cv::Mat d = ApplyDepthNoise(Flat(z, 20, 20), c, kFocalPx, 100 + i);
+    double mean, sd;
+    int n;
+    Stats(d, &mean, &sd, &n);
+    double lo, hi;
+    cv::minMaxLoc(d, &lo, &hi);
+    EXPECT_LT(hi - lo, 1e-5);  // one offset per frame: the frame stays flat
+    s += mean - z;
+    s2 += (mean - z) * (mean - z);
+  }
+  const double sd_frames = std::sqrt((s2 - s * s / frames) / (frames - 1));
+  EXPECT_NEAR(sd_frames, k * z * z, 0.15 * k * z * z);
+  // Off (the default) leaves the mean on the truth.
+  c.stereo.sigma_disparity_offset_px = 0.0;
+  double mean, sd;
+  int n;
+  Stats(ApplyDepthNoise(Flat(z, 20, 20), c, kFocalPx, 7), &mean, &sd, &n);
+  EXPECT_NEAR(mean, z, 1e-6);
+}
+
 TEST(DepthNoise, ActiveStereoInvalidatesTheFarSideOfADepthEdgeOnly) {
   DepthNoiseConfig c = Stereo();
   c.stereo.dropout_rate = 0.0;

@@ -1,8 +1,8 @@
 // Depth sensor error models applied to the renderer's exact depth, seeded per frame.
 // Time-of-flight (Kinect v2-like): noise growing linearly with range, a working range, random
 // dropouts and mixed ("flying") pixels at depth edges. Active stereo (RealSense D435-like): error
-// growing with distance squared (sigma_z = z^2 * sigma_disparity / (f * baseline)), invalid pixels
-// at depth edges (occlusion shadow) and outside the working range.
+// growing with distance squared (sigma_z = z^2 * sigma_disparity / (f * baseline)), optionally a
+// frame-wide disparity offset, invalid pixels at depth edges (occlusion shadow) and outside the working range.
 #pragma once
 
 #include <cstdint>
@@ -31,6 +31,11 @@ struct ActiveStereoDepthConfig {
   double edge_jump_m = 0.10;
   int edge_invalid_px = 2;  // invalid band on the far side of each edge
   double dropout_rate = 0.005;
+  // Frame-wide disparity offset (sigma, px), drawn per frame: the low-frequency part of a D435's depth error
+  // (projector pattern, temperature, calibration) that no median over a box averages away. The error it gives grows
+  // with z^2 in metres, with z in percent. Intel's D400 datasheet specifies an absolute depth accuracy of +-2 % at
+  // 2 m: with f = 615 px and b = 50 mm that is a disparity offset of 0.31 px. 0 = off (the pixel noise alone).
+  double sigma_disparity_offset_px = 0.0;
 };
 
 enum class DepthNoiseKind { kNone, kTimeOfFlight, kActiveStereo };

@@ -1,7 +1,7 @@
 // Builds one MJCF document from a room (scenes/*.xml) and model files (models/**/*.xml): static
-// furniture becomes mocap bodies (posed per seed without recompiling), each robot gets planar joints
+// furniture becomes mocap bodies (posed per seed without recompiling), each planar robot gets planar joints
 // (x, y, yaw) driven by velocity actuators and may carry one piece of furniture rigidly (the Tripous
-// attachment of the reference, Sec. IV). Model contract: models/README.md.
+// attachment of the reference, Sec. IV); articulated robots (arms, the wheelchair) keep their own joints. Model contract: models/README.md.
 #pragma once
 
 #include <array>
@@ -37,9 +37,11 @@ struct RobotSpec {
   double rotational_gain = 40.0;      // N m per (rad/s) on the yaw joint
 };
 
-// A fixed-base arm (e.g. models/robots/ur5.xml) keeps the joints and actuators of its model file; a tool
-// (e.g. models/sensors/d435_eye_in_hand.xml) is attached rigidly under the arm's flange body "tool0".
-struct ArmSpec {
+// A robot that keeps the joints and actuators of its model file (names prefixed with the instance name): a fixed-base
+// arm (models/robots/ur5.xml) or a mobile robot that drives physically on its own wheels (models/robots/wheelchair.xml,
+// free joint "root"; placed at base_position / base_quat, which a seed then overrides with World::SetFreeBodyPose).
+// An arm may carry a tool (e.g. models/sensors/d435_eye_in_hand.xml), attached rigidly under its flange body "tool0".
+struct ArticulatedSpec {
   std::string name;
   std::string model_file;
   std::array<double, 3> base_position{0.0, 0.0, 0.0};   // m, in the world
@@ -52,7 +54,7 @@ struct SceneSpec {
   std::string scene_file;  // the room
   std::vector<StaticObjectSpec> static_objects;
   std::vector<RobotSpec> robots;
-  std::vector<ArmSpec> arms;
+  std::vector<ArticulatedSpec> articulated;
 };
 
 // Returns the composed MJCF text. Throws SceneError when a file is missing, is not MJCF, or breaks

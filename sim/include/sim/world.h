@@ -46,6 +46,11 @@ class World {
   void SetRobotPose(const std::string& robot, const common::PlanarPose& pose);
   // Full 6D pose of a static (mocap) instance, e.g. a part on the dataset cell's rack.
   void SetStaticPose(const std::string& instance, const Eigen::Isometry3d& X_world_instance);
+  // A free-base robot (scene_composer.h ArticulatedSpec with a free joint, e.g. the wheelchair): puts its origin on the
+  // floor at (x, y), turned by yaw, upright, and zeroes the velocities of all its joints. Throws SceneError when the
+  // instance has no free joint.
+  void SetFreeBodyPose(const std::string& instance, const common::PlanarPose& pose);
+  int FreeJointOf(const std::string& instance) const;  // its free joint id; throws SceneError when none
   // Recomputes derived quantities (positions, camera poses) after poses were set.
   void Forward();
   // One physics step. Returns the instability, if MuJoCo reported one (bad qpos/qvel/qacc, a full
@@ -79,7 +84,7 @@ class World {
   };
   RobotHandles Robot(const std::string& name) const;
 
-  // A fixed-base arm (scene_composer.h ArmSpec): its hinge joints in kinematic-chain order and the
+  // A fixed-base arm (scene_composer.h ArticulatedSpec): its hinge joints in kinematic-chain order and the
   // position actuator of each (named "<arm>/<joint>"), its base and flange ("<arm>/tool0") bodies.
   struct ArmHandles {
     std::vector<int> joint;  // joint ids
