@@ -15,3 +15,8 @@ target_link_libraries(perception_micro_bench PRIVATE testbed::perception benchma
 add_executable(dataset_bench dataset_bench.cc)
 target_link_libraries(dataset_bench PRIVATE testbed::scenarios testbed_warnings)
 target_compile_definitions(dataset_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Wheelchair pipeline: per-frame time of each stage and the real-time factor of wheelchair/corridor_map.
+add_executable(wheelchair_bench wheelchair_bench.cc)
+target_link_libraries(wheelchair_bench PRIVATE testbed::scenarios testbed_warnings)
+target_compile_definitions(wheelchair_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -98,4 +98,12 @@ Eigen::Vector3d BoxCentreInCamera(const BoxDetection& box, double depth_m, const
   return intrinsics.Backproject(box.x + 0.5 * box.width, box.y + 0.5 * box.height, depth_m);
 }
 
+bool BoxCutBySideBorder(const BoxDetection& box, int image_width, double margin_px) {
+  if (image_width < 1 || !(margin_px >= 0.0)) {
+    throw std::invalid_argument("BoxCutBySideBorder: image_width must be >= 1 and margin_px >= 0");
+  }
+  // Pixel centres 0..W-1: the image spans [-0.5, W - 0.5).
+  return box.x <= -0.5 + margin_px || box.x + box.width >= image_width - 0.5 - margin_px;
+}
+
 }  // namespace perception

@@ -1,5 +1,7 @@
 #include "perception/semantic_map.h"
 
+#include <iterator>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,6 +32,7 @@ void SemanticMapConfig::Validate() const {
           "> 0 and finite", cluster_radius_handle_m);
   Require(min_observations >= 1, "min_observations", ">= 1", min_observations);
   Require(std::isfinite(forget_after_s) && forget_after_s >= 0.0, "forget_after_s", ">= 0 and finite", forget_after_s);
+  Require(std::isfinite(max_depth_m) && max_depth_m >= 0.0, "max_depth_m", ">= 0 and finite", max_depth_m);
 }
 
 double SemanticMapConfig::ClusterRadius(const std::string& class_name) const {
@@ -48,6 +51,7 @@ void SemanticMap::Add(const SemanticObservation& obs) {
   if (!obs.p_odom.allFinite() || !std::isfinite(obs.stamp)) {
     throw std::invalid_argument("SemanticMap::Add: observation point and stamp must be finite");
   }
+  if (config_.max_depth_m > 0.0 && obs.depth_m > config_.max_depth_m) return;
   if (config_.forget_after_s > 0.0) {
     entries_.erase(
         std::remove_if(entries_.begin(), entries_.end(),
@@ -86,6 +90,40 @@ void SemanticMap::Add(const SemanticObservation& obs) {
   const auto it = std::lower_bound(best->track_ids.begin(), best->track_ids.end(), obs.track_id);
   if (it == best->track_ids.end() || *it != obs.track_id) best->track_ids.insert(it, obs.track_id);
   best->last_seen = std::max(best->last_seen, obs.stamp);
+  MergeInto(best - entries_.data(), radius);
+}
+
+void SemanticMap::MergeInto(std::ptrdiff_t moved, double radius) {
+  // Entries started far apart by early, noisy observations (a door first seen from 5 m, its depth off by 30 cm) can
+  // converge on one object as their means settle: merge them, or one door would stay two entries for good.
+  for (;;) {
+    SemanticMapEntry& a = entries_[moved];
+    std::ptrdiff_t other = -1;
+    double nearest = radius;
+    for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(entries_.size()); ++k) {
+      if (k == moved || entries_[k].class_name != a.class_name) continue;
+      const double d = (entries_[k].position - a.position).norm();
+      if (d <= nearest) {
+        nearest = d;
+        other = k;
+      }
+    }
+    if (other < 0) return;
+    // The older entry (lower id, earlier in the list) survives, so that an id a caller holds stays valid longest.
+    const std::ptrdiff_t keep = std::min(moved, other), gone = std::max(moved, other);
+    SemanticMapEntry& k = entries_[keep];
+    const SemanticMapEntry& g = entries_[gone];
+    const int n = k.observations + g.observations;
+    k.position = (k.position * k.observations + g.position * g.observations) / n;
+    k.observations = n;
+    std::vector<int> ids;
+    std::set_union(k.track_ids.begin(), k.track_ids.end(), g.track_ids.begin(), g.track_ids.end(),
+                   std::back_inserter(ids));
+    k.track_ids = std::move(ids);
+    k.last_seen = std::max(k.last_seen, g.last_seen);
+    entries_.erase(entries_.begin() + gone);
+    moved = keep;
+  }
 }
 
 std::vector<SemanticMapEntry> SemanticMap::Entries(double now) const {

@@ -146,12 +146,14 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
 
   if (f.Has("detector")) {
     Fields d(path, "detector", f.Node("detector"),
-             {"false_positives_per_frame", "class_confusion_rate", "min_pixels", "min_visible_fraction", "classes"});
+             {"false_positives_per_frame", "class_confusion_rate", "min_pixels", "min_visible_fraction",
+              "min_in_image_fraction", "classes"});
     auto& dc = c.detector;
     dc.false_positives_per_frame = d.NonNegative("false_positives_per_frame", dc.false_positives_per_frame);
     dc.class_confusion_rate = d.Rate("class_confusion_rate", dc.class_confusion_rate);
     d.Optional("min_pixels", &dc.min_pixels);
     dc.min_visible_fraction = d.Rate("min_visible_fraction", dc.min_visible_fraction);
+    dc.min_in_image_fraction = d.Rate("min_in_image_fraction", dc.min_in_image_fraction);
     if (d.Has("classes")) {
       const YAML::Node cl = d.Node("classes");
       if (!cl.IsMap()) d.Fail("detector.classes", "expected a mapping class -> error model");
@@ -189,11 +191,12 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
 
   if (f.Has("map")) {
     Fields m(path, "map", f.Node("map"),
-             {"cluster_radius_door_m", "cluster_radius_handle_m", "min_observations", "forget_after_s"});
+             {"cluster_radius_door_m", "cluster_radius_handle_m", "min_observations", "forget_after_s", "max_depth_m"});
     m.Optional("cluster_radius_door_m", &c.map.cluster_radius_door_m);
     m.Optional("cluster_radius_handle_m", &c.map.cluster_radius_handle_m);
     m.Optional("min_observations", &c.map.min_observations);
     m.Optional("forget_after_s", &c.map.forget_after_s);
+    m.Optional("max_depth_m", &c.map.max_depth_m);
     Validated(m, "map", [&] { c.map.Validate(); });
   }
 
@@ -322,7 +325,8 @@ const std::vector<std::string>& WheelchairMetricNames() {
       for (const char* m : {"precision", "recall", "iou_mean", "iou_median", "iou_std", "share_iou_above_half",
                             "detections", "depth_median_cm", "depth_mean_cm", "depth_std_cm", "depth_median_pct",
                             "depth_mean_pct", "depth_std_pct", "centre_depth_median_cm", "centre_depth_mean_cm",
-                            "mota", "id_switches", "fragmentations", "map_error_mean_m", "map_error_max_m"}) {
+                            "mota", "id_switches", "fragmentations", "map_error_mean_m", "map_error_max_m",
+                            "map_horizontal_error_mean_m", "map_horizontal_error_max_m", "map_phantoms"}) {
         n.push_back(std::string(cls) + "_" + m);
       }
     }

@@ -241,6 +241,12 @@ WheelchairRunner::WheelchairRunner(const WheelchairScenarioConfig& config, sim::
   if (c.mode == WheelchairScenarioConfig::Mode::kApproach && I.target_instance < 0) {
     throw ScenarioError(c.file, "approach.target", "no detectable door named '" + c.approach.target + "' in the scene");
   }
+  if (c.width > m->vis.global.offwidth || c.height > m->vis.global.offheight) {
+    throw ScenarioError(c.file, "camera.width/height",
+                        std::to_string(c.width) + " x " + std::to_string(c.height) + " exceeds the scene's offscreen buffer " +
+                            std::to_string(m->vis.global.offwidth) + " x " + std::to_string(m->vis.global.offheight) +
+                            " (<visual><global offwidth/offheight> in " + c.scene_file + ")");
+  }
   I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, m, c.width, c.height);
 }
 
@@ -307,6 +313,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   const bool approach_mode = c.mode == WheelchairScenarioConfig::Mode::kApproach;
   int target_entry = -1;                 // semantic map entry the chair drives to
   Eigen::Vector3d first_seen_from;       // observer position when that entry was chosen
+  Eigen::Vector3d target_position = Eigen::Vector3d::Zero();  // its last known mean
   bool arrived = false;
   double arrived_at = NAN;
   control::HandleReport handle;
@@ -375,9 +382,11 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           for (const auto& tr : tracks) {
             if (tr.detection_index < 0 || !median[tr.detection_index].ok) continue;
             const auto& det = detections[tr.detection_index];
+            if (perception::BoxCutBySideBorder(det, c.width)) continue;  // its centre is not the object's
             const Eigen::Vector3d p_cam =
                 perception::BoxCentreInCamera(det, median[tr.detection_index].depth_m, cal.intrinsics);
-            map.Add({tr.class_name, tr.id, perception::CameraPointToOdom(X_odom_base, X_base_camera, p_cam), now()});
+            map.Add({tr.class_name, tr.id, perception::CameraPointToOdom(X_odom_base, X_base_camera, p_cam), now(),
+                     median[tr.detection_index].depth_m});
           }
         }
 
@@ -418,10 +427,22 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           const auto entries = map.Entries(now());
           const auto held = std::find_if(entries.begin(), entries.end(),
                                          [&](const perception::SemanticMapEntry& e) { return e.id == target_entry; });
-          if (held == entries.end()) {
+          if (held != entries.end()) {
+            target_position = held->position;
+          } else if (target_entry >= 0) {
+            // The held entry merged into an older one (or was forgotten): follow the entry now at its place, keeping
+            // the approach direction it was first seen from.
+            target_entry = -1;
+            double nearest = c.map.cluster_radius_door_m;
+            for (const auto& e : entries) {
+              if (e.class_name != "door" || (e.position - target_position).norm() > nearest) continue;
+              nearest = (e.position - target_position).norm();
+              target_entry = e.id;
+            }
+          }
+          if (target_entry < 0) {
             // The door the user points the chair at: the mapped door nearest the chair's heading.
             double best = 0.6;
-            target_entry = -1;
             for (const auto& e : entries) {
               if (e.class_name != "door") continue;
               const double bearing = std::abs(common::AngleDiff(
@@ -429,6 +450,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
               if (bearing < best) {
                 best = bearing;
                 target_entry = e.id;
+                target_position = e.position;
                 first_seen_from = Eigen::Vector3d(odom_now.x, odom_now.y, 0.0);
               }
             }
@@ -502,9 +524,14 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   const DriftStats wheel_drift = OdometryDrift(true_start, true_end, wheel_odom.pose(), distance);
 
   // The semantic map against the truth, in the world frame (odometry mapped with the true start).
-  std::map<int, int> detected_count;  // instance -> correctly classified detections
+  // An object should be in the map when it was detected (correct class) at least min_observations times within the
+  // map's depth limit: what the map could have been given.
+  std::map<int, int> detected_count;
   for (const auto& f : res.detection_frames) {
-    for (const auto& mm : MatchDetections(f)) ++detected_count[f.truth[mm.truth].object_id];
+    for (const auto& mm : MatchDetections(f)) {
+      const TruthBox& tb = f.truth[mm.truth];
+      if (c.map.max_depth_m <= 0.0 || tb.distance_m <= c.map.max_depth_m) ++detected_count[tb.object_id];
+    }
   }
   std::vector<MapTruthObject> truth_objects;
   for (const auto& [id, name] : I.objects.instance_names) {
@@ -524,6 +551,12 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
     estimates.push_back({e.id, e.class_name, X_world_odom * e.position, e.observations});
   }
   res.map = ScoreSemanticMap(truth_objects, estimates, {{"door", c.map_gate_door_m}, {"handle", c.map_gate_handle_m}});
+  res.map_phantoms_by_class = {{"door", 0}, {"handle", 0}};
+  for (int id : res.map.phantom_entry_ids) {
+    for (const auto& e : estimates) {
+      if (e.id == id) ++res.map_phantoms_by_class[e.class_name];
+    }
+  }
 
   nlohmann::json& rj = res.report;
   rj["seed"] = seed;
@@ -705,31 +738,39 @@ std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConf
   }
 
   int expected = 0, missed = 0, phantoms = 0;
-  std::map<std::string, std::vector<double>> map_err;
+  std::map<std::string, int> phantoms_by_class = {{"door", 0}, {"handle", 0}};
+  std::map<std::string, std::vector<double>> map_err, map_herr;
   for (const auto* s : seeds) {
     expected += s->map.expected;
     missed += s->map.missed;
     phantoms += s->map.phantoms;
+    for (const auto& [cls, n] : s->map_phantoms_by_class) phantoms_by_class[cls] += n;
     for (const auto& o : s->map.objects) {
-      if (o.mapped) map_err[o.class_name].push_back(o.error_m);
+      if (o.mapped) {
+        map_err[o.class_name].push_back(o.error_m);
+        map_herr[o.class_name].push_back(o.horizontal_error_m);
+      }
     }
   }
   out["map_expected"] = expected;
   out["map_missed"] = missed;
   out["map_phantoms"] = phantoms;
+  for (const auto& [cls, n] : phantoms_by_class) out[cls + "_map_phantoms"] = n;
   for (const char* cls : {"door", "handle"}) {
-    const auto& v = map_err[cls];
-    double mean = NAN, mx = NAN;
-    if (!v.empty()) {
-      mean = 0;
-      mx = 0;
-      for (double e : v) {
-        mean += e / v.size();
-        mx = std::max(mx, e);
+    for (const auto& [suffix, errors] : {std::pair<std::string, std::vector<double>*>{"map_error", &map_err[cls]},
+                                         {"map_horizontal_error", &map_herr[cls]}}) {
+      double mean = NAN, mx = NAN;
+      if (!errors->empty()) {
+        mean = 0;
+        mx = 0;
+        for (double e : *errors) {
+          mean += e / errors->size();
+          mx = std::max(mx, e);
+        }
       }
+      out[std::string(cls) + "_" + suffix + "_mean_m"] = mean;
+      out[std::string(cls) + "_" + suffix + "_max_m"] = mx;
     }
-    out[std::string(cls) + "_map_error_mean_m"] = mean;
-    out[std::string(cls) + "_map_error_max_m"] = mx;
   }
 
   // Per-seed scalars: rates and means average, maxima take the maximum.

@@ -14,6 +14,13 @@ seeds: 10
 ci_seeds: 3
 duration_s: 50
 camera: {width: 640, height: 480, rate_hz: 10, depth_noise: active_stereo, sigma_disparity_offset_px: 0.31}
+# A door less than half inside the image is not detected: the detector of ref 001 was trained on whole doors.
+detector: {min_in_image_fraction: 0.5}
+# The map takes placements from at most 6 m: the D435's depth error grows with z^2 (about 1 m at 10 m). Its radii
+# follow the depth error: at 3.75 m one frame's distance is off by 14 cm (1 sigma, the datasheet's disparity offset),
+# so a handle's placements spread over about 0.3 m along the view. An entry needs 10 placements (1 s of a confirmed
+# track at 10 Hz) to be reported.
+map: {cluster_radius_door_m: 0.6, cluster_radius_handle_m: 0.3, min_observations: 10, max_depth_m: 6}
 start: {position_m: [-1.483, -0.129], yaw_deg: 15, jitter_m: 0.3, jitter_yaw_deg: 6}
 approach:
   target: door_2

@@ -21,8 +21,14 @@ robot: {model: wheelchair, camera: d435_color, camera_site: d435, base_site: bas
 camera: {width: 640, height: 480, rate_hz: 10, depth_noise: active_stereo, min_range_m: 0.3, max_range_m: 10,
          sigma_disparity_px: 0.08, sigma_disparity_offset_px: 0.31}
 objects: {door_: door, handle_: handle}
+# A door less than half inside the image is not detected: the detector of ref 001 was trained on whole doors.
+detector: {min_in_image_fraction: 0.5}
 tracker: {iou_threshold: 0.3, max_age: 1, min_hits: 3}
-map: {cluster_radius_door_m: 0.6, cluster_radius_handle_m: 0.2, min_observations: 3}
+# The map takes placements from at most 6 m: the D435's depth error grows with z^2 (about 1 m at 10 m). Its radii
+# follow the depth error: at 3.75 m one frame's distance is off by 14 cm (1 sigma, the datasheet's disparity offset),
+# so a handle's placements spread over about 0.3 m along the view. An entry needs 10 placements (1 s of a confirmed
+# track at 10 Hz) to be reported.
+map: {cluster_radius_door_m: 0.6, cluster_radius_handle_m: 0.3, min_observations: 10, max_depth_m: 6}
 start: {position_m: [-4.2, 0.0], yaw_deg: 0, jitter_m: 0.1, jitter_yaw_deg: 3}
 drive:
   speed_mps: 0.5
@@ -72,5 +78,5 @@ criteria:
   # Map and odometry (no figures in the reference): every door seen often enough is mapped once, within a quarter
   # of a door width; the T265 stays within 2 % of the distance (Intel: about 1 %).
   - {metric: map_missed, op: "<=", threshold: 0, reference: "a door or handle detected >= min_observations times is in the map"}
-  - {metric: door_map_error_max_m, op: "<=", threshold: 0.25, reference: "a quarter of the 0.9 m leaf: the approach can aim at it"}
+  - {metric: door_map_horizontal_error_max_m, op: "<=", threshold: 0.25, reference: "a quarter of the 0.9 m leaf, on the floor plane: the approach can aim at it"}
   - {metric: t265_drift_pct_max, op: "<=", threshold: 2.0, reference: "Intel T265: about 1 % of the distance"}

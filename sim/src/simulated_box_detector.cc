@@ -217,6 +217,7 @@ void SimulatedBoxDetectorConfig::Validate() const {
   RequireInUnit("class_confusion_rate", class_confusion_rate);
   Require(min_pixels >= 1, "min_pixels", "an integer >= 1", min_pixels);
   RequireInUnit("min_visible_fraction", min_visible_fraction);
+  RequireInUnit("min_in_image_fraction", min_in_image_fraction);
 }
 
 ObjectTable ObjectTable::FromGeomNamePrefixes(const mjModel* model,
@@ -351,6 +352,50 @@ std::map<int, int> ProjectedSilhouettePixels(const ObjectTable& objects, const m
   return out;
 }
 
+std::map<int, double> ProjectedInImageFraction(const ObjectTable& objects, const mjModel* model, const mjData* data,
+                                              const perception::CameraCalibration& calibration,
+                                              const std::vector<int>& instance_ids) {
+  const auto& K = calibration.intrinsics;
+  if (!model || !data || K.width <= 0 || K.height <= 0) {
+    throw std::invalid_argument("ProjectedInImageFraction: needs a model, data and a calibration with an image size");
+  }
+  const std::set<int> wanted(instance_ids.begin(), instance_ids.end());
+  std::map<int, std::vector<int>> geoms_of;
+  for (const auto& [g, label] : objects.by_geom) {
+    if (wanted.empty() || wanted.count(label.instance_id)) geoms_of[label.instance_id].push_back(g);
+  }
+  const Eigen::Isometry3d X_camera_world = calibration.X_world_camera.inverse();
+  constexpr double kMinDepth = 0.01;
+  std::map<int, double> out;
+  for (const auto& [id, geoms] : geoms_of) {
+    double u0 = std::numeric_limits<double>::infinity(), v0 = u0, u1 = -u0, v1 = -u0;
+    bool behind = false;
+    for (int g : geoms) {
+      if (g < 0 || g >= model->ngeom) {
+        throw std::invalid_argument("ProjectedInImageFraction: geom id " + std::to_string(g) + " not in the model");
+      }
+      for (const auto& p : SilhouettePoints(model, data, g, X_camera_world)) {
+        if (p.z() < kMinDepth) {
+          behind = true;
+          continue;
+        }
+        const Point2 q = K.Project(p);
+        u0 = std::min(u0, q.x());
+        u1 = std::max(u1, q.x());
+        v0 = std::min(v0, q.y());
+        v1 = std::max(v1, q.y());
+      }
+    }
+    // Pixel centres 0..W-1 cover [-0.5, W - 0.5).
+    const double area = std::max(0.0, u1 - u0) * std::max(0.0, v1 - v0);
+    const double inside = std::max(0.0, std::min(u1, K.width - 0.5) - std::max(u0, -0.5)) *
+                          std::max(0.0, std::min(v1, K.height - 0.5) - std::max(v0, -0.5));
+    // Part of it behind the camera: it reaches far out of the view, whatever the points in front give.
+    out[id] = area > 0.0 ? std::min(1.0, inside / area) * (behind ? 0.5 : 1.0) : 0.0;
+  }
+  return out;
+}
+
 SimulatedBoxDetector::SimulatedBoxDetector(ObjectTable objects, SimulatedBoxDetectorConfig config)
     : objects_(std::move(objects)), config_(std::move(config)) {
   config_.Validate();
@@ -411,14 +456,21 @@ std::vector<perception::BoxDetection> SimulatedBoxDetector::Detect(const cv::Mat
   const std::map<int, int> amodal =
       seen.empty() ? std::map<int, int>{}
                    : ProjectedSilhouettePixels(objects_, model, data, calibration, {seen.begin(), seen.end()});
-  return Detect(segmentation, depth, amodal, frame_index, truth);
+  if (config_.min_in_image_fraction <= 0.0 || seen.empty()) return Detect(segmentation, depth, amodal, frame_index, truth);
+  const std::map<int, double> in_image =
+      ProjectedInImageFraction(objects_, model, data, calibration, {seen.begin(), seen.end()});
+  return Detect(segmentation, depth, amodal, frame_index, truth, &in_image);
 }
 
 std::vector<perception::BoxDetection> SimulatedBoxDetector::Detect(const cv::Mat& segmentation, const cv::Mat& depth,
                                                                    const std::map<int, int>& amodal_pixels,
                                                                    uint64_t frame_index,
-                                                                   BoxDetectorGroundTruth* truth) const {
+                                                                   BoxDetectorGroundTruth* truth,
+                                                                   const std::map<int, double>* in_image_fraction) const {
   CheckImages(segmentation, depth);
+  if (config_.min_in_image_fraction > 0.0 && !in_image_fraction) {
+    throw std::invalid_argument("SimulatedBoxDetector::Detect: min_in_image_fraction > 0 needs in_image_fraction");
+  }
   const int W = segmentation.cols, H = segmentation.rows;
 
   // One pass over the image: pixel count, extreme pixels and depth of each known instance.
@@ -475,6 +527,16 @@ std::vector<perception::BoxDetection> SimulatedBoxDetector::Detect(const cv::Mat
     // An estimate below the visible count (or zero) errs towards keeping the instance a candidate.
     const double fraction = amodal->second > 0 ? std::min(1.0, double(s.pixels) / amodal->second) : 1.0;
     if (s.pixels < config_.min_pixels || fraction < config_.min_visible_fraction) continue;
+    double in_image = 1.0;
+    if (in_image_fraction) {
+      const auto it = in_image_fraction->find(inst.id);
+      if (it == in_image_fraction->end()) {
+        throw std::invalid_argument("SimulatedBoxDetector::Detect: in_image_fraction has no value for instance " +
+                                    std::to_string(inst.id) + " ('" + inst.name + "'), which is visible");
+      }
+      in_image = it->second;
+      if (in_image < config_.min_in_image_fraction) continue;
+    }
 
     BoxCandidateTruth t;
     t.instance_id = inst.id;
@@ -488,6 +550,7 @@ std::vector<perception::BoxDetection> SimulatedBoxDetector::Detect(const cv::Mat
     t.visible_box.height = s.vmax - s.vmin + 1;
     t.visible_pixels = s.pixels;
     t.visible_fraction = fraction;
+    t.in_image_fraction = in_image;
     t.distance_m = s.depth_n > 0 ? s.depth_sum / s.depth_n : std::numeric_limits<double>::quiet_NaN();
 
     const BoxDetectorClassConfig& c = config_.classes.at(inst.class_name);

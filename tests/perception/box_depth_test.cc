@@ -245,5 +245,23 @@ TEST(BoxDetection, IoU) {
   EXPECT_DOUBLE_EQ(BoxIoU(empty, empty), 0.0);
 }
 
+TEST(BoxDepth, BoxCutBySideBorderSeesLeftAndRightCutsOnly) {
+  auto box = [](double x, double y, double w, double h) {
+    BoxDetection b;
+    b.x = x;
+    b.y = y;
+    b.width = w;
+    b.height = h;
+    return b;
+  };
+  EXPECT_FALSE(BoxCutBySideBorder(box(100, 0, 50, 480), 640));      // full height (cut top and bottom): kept
+  EXPECT_TRUE(BoxCutBySideBorder(box(-0.5, 100, 50, 50), 640));     // starts at the left edge
+  EXPECT_TRUE(BoxCutBySideBorder(box(590, 100, 49.5, 50), 640));    // ends at the right edge (639.5)
+  EXPECT_FALSE(BoxCutBySideBorder(box(2.0, 100, 50, 50), 640));     // 2.5 px in: beyond the 2 px margin
+  EXPECT_TRUE(BoxCutBySideBorder(box(2.0, 100, 50, 50), 640, 3.0));  // within a 3 px margin
+  EXPECT_THROW(BoxCutBySideBorder(box(0, 0, 1, 1), 0), std::invalid_argument);
+  EXPECT_THROW(BoxCutBySideBorder(box(0, 0, 1, 1), 640, -1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace perception

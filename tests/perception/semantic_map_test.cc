@@ -73,19 +73,19 @@ TEST(SemanticMap, HandleNextToADoorStaysApartFromIt) {
 }
 
 TEST(SemanticMap, PrefersTheEntryThatHoldsTheTrack) {
-  // Two handle entries 0.3 m apart; an observation between them, slightly nearer the first, joins the
+  // Two handle entries 0.35 m apart; an observation between them, slightly nearer the first, joins the
   // second because its track built that one.
   SemanticMapConfig config;
   config.min_observations = 1;
   SemanticMap map(config);
   map.Add({"handle", 1, {0.0, 0.0, 0.0}, 0.0});
-  map.Add({"handle", 2, {0.3, 0.0, 0.0}, 0.0});
-  map.Add({"handle", 2, {0.14, 0.0, 0.0}, 0.1});
+  map.Add({"handle", 2, {0.35, 0.0, 0.0}, 0.0});
+  map.Add({"handle", 2, {0.16, 0.0, 0.0}, 0.1});
   std::vector<SemanticMapEntry> entries = map.Entries(0.1);
   ASSERT_EQ(entries.size(), 2u);
   EXPECT_EQ(entries[0].observations, 1);
   EXPECT_EQ(entries[1].observations, 2);
-  EXPECT_NEAR(entries[1].position.x(), 0.22, 1e-12);
+  EXPECT_NEAR(entries[1].position.x(), 0.255, 1e-12);
   // An observation of a track that neither holds joins the nearest.
   map.Add({"handle", 3, {0.05, 0.0, 0.0}, 0.2});
   entries = map.Entries(0.2);
@@ -95,6 +95,47 @@ TEST(SemanticMap, PrefersTheEntryThatHoldsTheTrack) {
   // Outside every radius: a new entry, even for a track that already has one.
   map.Add({"handle", 1, {0.5, 0.0, 0.0}, 0.3});
   EXPECT_EQ(map.Entries(0.3).size(), 3u);
+}
+
+TEST(SemanticMap, EntriesWhoseMeansConvergeMerge) {
+  // A door first seen far away with a bad depth starts an entry 0.8 m off; the good observations that follow start
+  // a second one at the truth. As the first entry's mean moves toward the truth it comes within the radius of the
+  // second: they merge into the older entry, observations and tracks added.
+  SemanticMapConfig config;
+  config.min_observations = 1;
+  SemanticMap map(config);
+  map.Add({"door", 1, {0.8, 0.0, 0.0}, 0.0});
+  map.Add({"door", 2, {0.0, 0.0, 0.0}, 0.1});  // 0.8 > 0.6: a second entry
+  ASSERT_EQ(map.Entries(0.1).size(), 2u);
+  map.Add({"door", 1, {0.5, 0.0, 0.0}, 0.2});  // joins entry 1 (holds track 1): its mean 0.65 -> still apart
+  ASSERT_EQ(map.Entries(0.2).size(), 2u);
+  map.Add({"door", 1, {0.05, 0.0, 0.0}, 0.3});  // joins entry 1 (0.6 away, holds track 1): mean 0.45 -> merge
+  const auto entries = map.Entries(0.3);
+  ASSERT_EQ(entries.size(), 1u);
+  EXPECT_EQ(entries[0].id, 1);
+  EXPECT_EQ(entries[0].observations, 4);
+  EXPECT_NEAR(entries[0].position.x(), (0.8 + 0.5 + 0.05 + 0.0) / 4, 1e-12);
+  EXPECT_EQ(entries[0].track_ids, (std::vector<int>{1, 2}));
+  EXPECT_DOUBLE_EQ(entries[0].last_seen, 0.3);
+  // Another class never merges, however near.
+  map.Add({"handle", 3, {0.34, 0.0, 0.0}, 0.4});
+  EXPECT_EQ(map.Entries(0.4).size(), 2u);
+}
+
+TEST(SemanticMap, MaxDepthDropsFarPlacements) {
+  SemanticMapConfig config;
+  config.min_observations = 1;
+  config.max_depth_m = 6.0;
+  SemanticMap map(config);
+  SemanticObservation far{"door", 1, {9.0, 0.0, 1.0}, 0.0, 9.0}, near{"door", 1, {5.0, 0.0, 1.0}, 0.1, 5.0};
+  SemanticObservation unknown{"door", 2, {0.0, 3.0, 1.0}, 0.2};  // no depth given: mapped
+  map.Add(far);
+  EXPECT_TRUE(map.Entries(0.0).empty());
+  map.Add(near);
+  map.Add(unknown);
+  EXPECT_EQ(map.Entries(0.2).size(), 2u);
+  config.max_depth_m = -1.0;
+  EXPECT_THROW(SemanticMap{config}, std::invalid_argument);
 }
 
 TEST(SemanticMap, MinObservationsFiltersAOneOffPhantom) {

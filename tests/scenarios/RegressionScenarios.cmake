@@ -18,6 +18,14 @@ foreach(scenario
   add_scenario_regression_test(run ${scenario})
 endforeach()
 
+# Wheelchair runs (kind: wheelchair, `testbed run`).
+foreach(scenario
+    wheelchair/door_arc
+    wheelchair/corridor_map
+    wheelchair/approach_door)
+  add_scenario_regression_test(run ${scenario})
+endforeach()
+
 # Datasets (kind: dataset, `testbed dataset`): every case's criteria must hold.
 foreach(scenario
     dataset/reference_cell

@@ -157,6 +157,37 @@ expect_bad_input dataset_part_out_of_view "$bad_ds" "viewpoints" dataset "$bad_d
 expect_bad_input dataset_via_run "$scratch/dataset_unknown_key.yaml" "kind" run "$scratch/dataset_unknown_key.yaml"
 expect_bad_input run_via_dataset "$valid" "kind" dataset "$valid"
 
+# Wheelchair scenarios (kind: wheelchair, `testbed run`): a valid one, then one broken thing each. The target and the
+# image size are found only once the scene is composed, still before any output exists.
+valid_wheelchair() {
+  cat <<EOF
+kind: wheelchair
+name: test/cli_bad_wheelchair
+scene: $repo/scenes/wheelchair_lab.xml
+duration_s: 1
+camera: {width: 64, height: 48, rate_hz: 5}
+start: {position_m: [-1.5, 0], yaw_deg: 15}
+approach: {target: door_2}
+criteria:
+  - {metric: approach_success_rate, op: ">=", threshold: 0.9}
+EOF
+}
+bad_wc="$scratch/wheelchair_unknown_key.yaml"
+valid_wheelchair | sed 's/rate_hz: 5/rate_hzz: 5/' >"$bad_wc"
+expect_bad_input wheelchair_unknown_key "$bad_wc" "camera.rate_hzz" run "$bad_wc"
+bad_wc="$scratch/wheelchair_unknown_metric.yaml"
+valid_wheelchair | sed 's/metric: approach_success_rate/metric: approach_sucess_rate/' >"$bad_wc"
+expect_bad_input wheelchair_unknown_metric "$bad_wc" "criteria[0].metric" run "$bad_wc"
+bad_wc="$scratch/wheelchair_unknown_target.yaml"
+valid_wheelchair | sed 's/target: door_2/target: door_9/' >"$bad_wc"
+expect_bad_input wheelchair_unknown_target "$bad_wc" "approach.target" run "$bad_wc"
+bad_wc="$scratch/wheelchair_camera_too_large.yaml"
+valid_wheelchair | sed 's/width: 64, height: 48/width: 1024, height: 768/' >"$bad_wc"
+expect_bad_input wheelchair_camera_too_large "$bad_wc" "camera.width/height" run "$bad_wc"
+bad_wc="$scratch/wheelchair_via_dataset.yaml"
+valid_wheelchair >"$bad_wc"
+expect_bad_input wheelchair_via_dataset "$bad_wc" "kind" dataset "$bad_wc"
+
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

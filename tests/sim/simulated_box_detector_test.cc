@@ -546,6 +546,38 @@ TEST_F(BoxDetectorModelTest, SilhouetteEstimateMatchesTheProjection) {
   EXPECT_NEAR(truth.candidates[0].visible_fraction, 0.5, 0.01);
 }
 
+// A door half out of the image is still a fully visible instance to the pixel test (its in-image silhouette is all
+// there), but only half of its extent is in the image: min_in_image_fraction drops it, and only it.
+TEST_F(BoxDetectorModelTest, InImageFractionDropsDoorsCutByTheImageBorder) {
+  const ObjectTable t = ObjectTable::FromGeomNamePrefixes(model_.get(), {{"door", "door"}, {"door_handle", "handle"}});
+  const int door = t.by_geom.at(Geom("door")).instance_id;
+  const auto whole = ProjectedInImageFraction(t, model_.get(), data_.get(), calibration_);
+  EXPECT_NEAR(whole.at(door), 1.0, 1e-9);
+  // Shift the camera right so that the door's centre column lands on the left image border.
+  perception::CameraCalibration shifted = calibration_;
+  const double half_width_m = 0.45, u_centre_m = calibration_.intrinsics.cx / kFocal * 3.0;
+  shifted.X_world_camera.translation().x() += u_centre_m;
+  const auto cut = ProjectedInImageFraction(t, model_.get(), data_.get(), shifted, {door});
+  EXPECT_NEAR(cut.at(door), 0.5, 0.02) << "half of the 2 x " << half_width_m << " m wide door is left of the image";
+
+  // The detector with the threshold: a visible door whose extent is only half in the image is no candidate.
+  SimulatedBoxDetectorConfig cfg = Exact();
+  cfg.min_in_image_fraction = 0.6;
+  const SimulatedBoxDetector detector(t, cfg);
+  Frame f;
+  f.Paint(Geom("door"), 0, 100, 60, 300, 3.0f);
+  const std::map<int, int> amodal = {{door, 61 * 201}};
+  BoxDetectorGroundTruth truth;
+  const std::map<int, double> half = {{door, 0.5}}, most = {{door, 0.7}};
+  EXPECT_TRUE(detector.Detect(f.seg, f.depth, amodal, 0, &truth, &half).empty());
+  EXPECT_TRUE(truth.candidates.empty());
+  EXPECT_EQ(detector.Detect(f.seg, f.depth, amodal, 0, &truth, &most).size(), 1u);
+  ASSERT_EQ(truth.candidates.size(), 1u);
+  EXPECT_DOUBLE_EQ(truth.candidates[0].in_image_fraction, 0.7);
+  // With the threshold on, the fractions must be given.
+  EXPECT_THROW(detector.Detect(f.seg, f.depth, amodal, 0, &truth), std::invalid_argument);
+}
+
 TEST_F(BoxDetectorModelTest, SilhouetteEstimateAgreesWithAnAmodalRender) {
   GlContext gl(GlBackend::kOsmesa, kWidth, kHeight);
   OffscreenRenderer renderer(gl, model_.get(), kWidth, kHeight);

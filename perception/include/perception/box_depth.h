@@ -51,4 +51,10 @@ BoxDepth MeasureBoxDepth(const cv::Mat& depth, const BoxDetection& box, const Bo
 // By the paper's Sec. 4 argument (doors are planar, handles small) this is the object's 3D centre.
 Eigen::Vector3d BoxCentreInCamera(const BoxDetection& box, double depth_m, const CameraIntrinsics& intrinsics);
 
+// True when the box reaches within margin_px of the image's left or right edge: the object is cut there, its box
+// centre is not its centre (the Sec. 4 assumption fails sideways), so it should not be placed in a map. Top and
+// bottom cuts are not counted: a tilted camera cuts near doors at the top, which moves the centre up but leaves its
+// bearing and depth. Throws std::invalid_argument for image_width < 1 or a negative margin.
+bool BoxCutBySideBorder(const BoxDetection& box, int image_width, double margin_px = 2.0);
+
 }  // namespace perception

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ struct SemanticObservation {
   int track_id = 0;        // SortTrack::id of the detection
   Eigen::Vector3d p_odom = Eigen::Vector3d::Zero();
   double stamp = 0.0;  // s
+  double depth_m = 0.0;  // the measured depth it was placed from; 0 = not given (max_depth_m does not apply)
 };
 
 struct SemanticMapConfig {
@@ -28,6 +30,10 @@ struct SemanticMapConfig {
   double cluster_radius_handle_m = 0.2;
   int min_observations = 3;   // entries with fewer observations (one-off false detections) are not reported
   double forget_after_s = 0;  // 0 = keep: the map is short-lived when > 0 (entries unseen this long are dropped)
+  // Observations placed from a depth beyond this are not mapped (0 = no limit): a stereo camera's depth error grows
+  // with the square of the distance (a D435 is off by about 1 m at 10 m), so far placements would start entries
+  // of their own, a metre from the object.
+  double max_depth_m = 0.0;
 
   // Throws std::invalid_argument naming the first bad field: radii > 0 and finite, min_observations >= 1,
   // forget_after_s >= 0 and finite.
@@ -51,10 +57,13 @@ class SemanticMap {
   // Throws std::invalid_argument from SemanticMapConfig::Validate.
   explicit SemanticMap(SemanticMapConfig config = {});
 
-  // Incremental clustering: the observation joins the nearest same-class entry within its class radius,
+  // Observations with depth_m > max_depth_m (when both are > 0) are ignored. Incremental clustering: the observation
+  // joins the nearest same-class entry within its class radius,
   // preferring among those the entries that already hold its track id, else starts a new entry. With
   // forget_after_s > 0, entries unseen for longer than that at obs.stamp are dropped first, so a stale
-  // entry neither absorbs new observations nor grows the map. Throws std::invalid_argument on an unknown
+  // entry neither absorbs new observations nor grows the map. When the updated entry's mean comes within the
+  // class radius of another entry of its class, the two merge (weighted by observations, track ids united) into
+  // the older one (lower id): entries begun apart by early noisy observations end up as one. Throws std::invalid_argument on an unknown
   // class or a non-finite point or stamp.
   void Add(const SemanticObservation& obs);
 
@@ -65,6 +74,8 @@ class SemanticMap {
   void Clear();  // drops every entry; ids keep counting up
 
  private:
+  void MergeInto(std::ptrdiff_t moved, double radius);
+
   SemanticMapConfig config_;
   std::vector<SemanticMapEntry> entries_;
   int next_id_ = 1;

@@ -35,6 +35,7 @@ struct WheelchairSeedResult {
   std::vector<MotFrame> mot_frames;
   std::vector<WheelchairDepthSample> depth_samples;
   MapScore map;
+  std::map<std::string, int> map_phantoms_by_class;  // of map.phantom_entry_ids
   nlohmann::json report = nlohmann::json::object();  // the seed's part of wheelchair.json (wheelchair_report.h)
   // Trajectories for TUM files, world frame (odometry mapped with the true start pose).
   std::vector<double> t;

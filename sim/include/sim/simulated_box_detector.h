@@ -85,6 +85,12 @@ struct SimulatedBoxDetectorConfig {
   double class_confusion_rate = 0.02;       // [0, 1]: a reported instance carries another class's name
   int min_pixels = 20;                      // >= 1: fewer visible pixels and the instance is no candidate
   double min_visible_fraction = 0.3;        // [0, 1]: visible / unoccluded silhouette pixels
+  // [0, 1]: share of the object's projected extent (the bounding box of its whole silhouette, also the parts outside
+  // the image) that lies inside the image; below it the object is no candidate. A detector trained on whole doors
+  // (ref 001's dataset: doors photographed whole) does not fire on the sliver of a door cut by the image border,
+  // whose box would put the median depth on the wall behind. 0 = off (truncation costs nothing, as before).
+  // Needs the geometry: Detect(..., model, data, calibration, ...) computes it (ProjectedInImageFraction).
+  double min_in_image_fraction = 0.0;
   uint64_t seed = 0;                        // with the frame index, seeds every draw of a frame
 
   // Throws std::invalid_argument naming the first bad field, e.g. "classes.handle.min_box_px".
@@ -122,6 +128,7 @@ struct BoxCandidateTruth {
   perception::BoxDetection visible_box;  // exact extreme-pixel box of its visible mask (score 1)
   int visible_pixels = 0;
   double visible_fraction = 0.0;       // visible / unoccluded silhouette pixels, at most 1
+  double in_image_fraction = 1.0;      // ProjectedInImageFraction (1 when not computed)
   double distance_m = 0.0;             // mean depth of its visible pixels; NaN where none had a valid depth
   double detection_probability = 0.0;  // p of the error model
   bool detected = false;               // reported (under its own or, confused, another class name)
@@ -146,6 +153,14 @@ std::map<int, int> ProjectedSilhouettePixels(const ObjectTable& objects, const m
                                              const perception::CameraCalibration& calibration,
                                              const std::vector<int>& instance_ids = {});
 
+// Share of each instance's projected extent inside the image: the area of the bounding box of all its geoms'
+// silhouette points (ProjectedSilhouettePixels' points, not clipped to the image) that lies within the image, over
+// that box's area; halved when part of the instance lies behind the camera (its extent then reaches beyond what the
+// points in front show). Throws std::invalid_argument as ProjectedSilhouettePixels.
+std::map<int, double> ProjectedInImageFraction(const ObjectTable& objects, const mjModel* model, const mjData* data,
+                                              const perception::CameraCalibration& calibration,
+                                              const std::vector<int>& instance_ids = {});
+
 class SimulatedBoxDetector {
  public:
   // Throws std::invalid_argument for an invalid config (Validate), an instance whose geoms disagree on the class,
@@ -158,9 +173,11 @@ class SimulatedBoxDetector {
   // OffscreenRenderer::RenderSegmentation with only_geoms = the instance's geoms. Draws depend on
   // (config.seed, frame_index, instance id) only, so an instance's fate does not change when others come and go.
   // Throws std::invalid_argument on wrong image types or sizes, or a visible instance without an amodal count.
+  // `in_image_fraction` (instance id -> ProjectedInImageFraction) is required when config.min_in_image_fraction > 0.
   std::vector<perception::BoxDetection> Detect(const cv::Mat& segmentation, const cv::Mat& depth,
                                                const std::map<int, int>& amodal_pixels, uint64_t frame_index,
-                                               BoxDetectorGroundTruth* truth = nullptr) const;
+                                               BoxDetectorGroundTruth* truth = nullptr,
+                                               const std::map<int, double>* in_image_fraction = nullptr) const;
 
   // As above, the unoccluded silhouettes estimated by ProjectedSilhouettePixels from the model's geometry at
   // `data` seen by `calibration` (CameraCalibrationOf the camera that rendered the images).
