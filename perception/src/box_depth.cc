@@ -1,5 +1,7 @@
 #include "perception/box_depth.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -104,6 +106,66 @@ bool BoxCutBySideBorder(const BoxDetection& box, int image_width, double margin_
   }
   // Pixel centres 0..W-1: the image spans [-0.5, W - 0.5).
   return box.x <= -0.5 + margin_px || box.x + box.width >= image_width - 0.5 - margin_px;
+}
+
+void BoxPlaneConfig::Validate() const {
+  if (!(shrink >= 0.0 && shrink < 0.5)) throw std::invalid_argument("BoxPlaneConfig.shrink: must be in [0, 0.5)");
+  if (stride < 1) throw std::invalid_argument("BoxPlaneConfig.stride: must be >= 1");
+  if (!(band_m > 0.0)) throw std::invalid_argument("BoxPlaneConfig.band_m: must be > 0");
+  if (min_points < 3) throw std::invalid_argument("BoxPlaneConfig.min_points: must be >= 3");
+  if (!(min_depth_m >= 0.0 && max_depth_m > min_depth_m)) {
+    throw std::invalid_argument("BoxPlaneConfig.min_depth_m/max_depth_m: need 0 <= min < max");
+  }
+}
+
+BoxPlane FitBoxPlane(const cv::Mat& depth, const BoxDetection& box, const CameraIntrinsics& intrinsics,
+                     const BoxPlaneConfig& config) {
+  config.Validate();
+  if (depth.type() != CV_32FC1) throw std::invalid_argument("FitBoxPlane: depth must be CV_32FC1");
+  BoxPlane out;
+  const double dx = box.width * config.shrink, dy = box.height * config.shrink;
+  // Pixel centres inside [x, x + w) after shrinking, clipped to the image.
+  const int c0 = std::max(0, static_cast<int>(std::ceil(box.x + dx - 0.5)));
+  const int c1 = std::min(depth.cols - 1, static_cast<int>(std::ceil(box.x + box.width - dx - 0.5)) - 1);
+  const int r0 = std::max(0, static_cast<int>(std::ceil(box.y + dy - 0.5)));
+  const int r1 = std::min(depth.rows - 1, static_cast<int>(std::ceil(box.y + box.height - dy - 0.5)) - 1);
+  std::vector<float> z;
+  for (int r = r0; r <= r1; r += config.stride) {
+    const float* row = depth.ptr<float>(r);
+    for (int c = c0; c <= c1; c += config.stride) {
+      if (std::isfinite(row[c]) && row[c] >= config.min_depth_m && row[c] <= config.max_depth_m) z.push_back(row[c]);
+    }
+  }
+  if (static_cast<int>(z.size()) < config.min_points) return out;
+  std::vector<float> sorted = z;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  std::vector<Eigen::Vector3d> p;
+  for (int r = r0; r <= r1; r += config.stride) {
+    const float* row = depth.ptr<float>(r);
+    for (int c = c0; c <= c1; c += config.stride) {
+      const double v = row[c];
+      if (!std::isfinite(v) || v < config.min_depth_m || v > config.max_depth_m) continue;
+      if (std::abs(v - median) > config.band_m) continue;
+      p.push_back(intrinsics.Backproject(c, r, v));
+    }
+  }
+  out.points = static_cast<int>(p.size());
+  if (out.points < config.min_points) return out;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& q : p) mean += q;
+  mean /= p.size();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& q : p) cov += (q - mean) * (q - mean).transpose();
+  cov /= p.size();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
+  if (!(std::sqrt(std::max(0.0, eig.eigenvalues()[1])) > 0.05)) return out;  // a line or a blob, not a plane
+  Eigen::Vector3d n = eig.eigenvectors().col(0).normalized();
+  if (n.dot(mean) > 0) n = -n;  // toward the camera
+  out.ok = true;
+  out.normal_camera = n;
+  out.rms_m = std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+  return out;
 }
 
 }  // namespace perception

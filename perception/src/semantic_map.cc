@@ -82,6 +82,7 @@ void SemanticMap::Add(const SemanticObservation& obs) {
     e.observations = 1;
     e.track_ids = {obs.track_id};
     e.last_seen = obs.stamp;
+    AddNormal(&e, obs.normal_odom);
     entries_.push_back(std::move(e));
     return;
   }
@@ -90,7 +91,16 @@ void SemanticMap::Add(const SemanticObservation& obs) {
   const auto it = std::lower_bound(best->track_ids.begin(), best->track_ids.end(), obs.track_id);
   if (it == best->track_ids.end() || *it != obs.track_id) best->track_ids.insert(it, obs.track_id);
   best->last_seen = std::max(best->last_seen, obs.stamp);
+  AddNormal(best, obs.normal_odom);
   MergeInto(best - entries_.data(), radius);
+}
+
+void SemanticMap::AddNormal(SemanticMapEntry* e, const Eigen::Vector3d& n) {
+  if (!(n.norm() > 0.0) || !n.allFinite()) return;
+  // A mean direction: the normalised sum of the unit normals seen so far.
+  const Eigen::Vector3d sum = e->normal * e->normals + n.normalized();
+  ++e->normals;
+  e->normal = sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::Zero();
 }
 
 void SemanticMap::MergeInto(std::ptrdiff_t moved, double radius) {
@@ -121,6 +131,11 @@ void SemanticMap::MergeInto(std::ptrdiff_t moved, double radius) {
                    std::back_inserter(ids));
     k.track_ids = std::move(ids);
     k.last_seen = std::max(k.last_seen, g.last_seen);
+    if (g.normals > 0) {
+      const Eigen::Vector3d sum = k.normal * k.normals + g.normal * g.normals;
+      k.normals += g.normals;
+      k.normal = sum.norm() > 0 ? Eigen::Vector3d(sum.normalized()) : Eigen::Vector3d::Zero();
+    }
     entries_.erase(entries_.begin() + gone);
     moved = keep;
   }

@@ -304,6 +304,9 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   perception::SortTracker sort(c.sort);
   perception::SemanticMap map(c.map);
   perception::BoxDepthConfig median_cfg = c.box_depth, centre_cfg = c.box_depth;
+  perception::BoxPlaneConfig plane_cfg;
+  plane_cfg.min_depth_m = c.box_depth.min_depth_m;
+  plane_cfg.max_depth_m = c.box_depth.max_depth_m;
   median_cfg.method = perception::BoxDepthMethod::kMedian;
   centre_cfg.method = perception::BoxDepthMethod::kCentrePixel;
 
@@ -385,8 +388,15 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
             if (perception::BoxCutBySideBorder(det, c.width)) continue;  // its centre is not the object's
             const Eigen::Vector3d p_cam =
                 perception::BoxCentreInCamera(det, median[tr.detection_index].depth_m, cal.intrinsics);
-            map.Add({tr.class_name, tr.id, perception::CameraPointToOdom(X_odom_base, X_base_camera, p_cam), now(),
-                     median[tr.detection_index].depth_m});
+            perception::SemanticObservation obs{tr.class_name, tr.id,
+                                                perception::CameraPointToOdom(X_odom_base, X_base_camera, p_cam), now(),
+                                                median[tr.detection_index].depth_m};
+            if (tr.class_name == "door") {
+              // The door's plane, for stopping square to it (the map's position alone does not say which way it faces).
+              const perception::BoxPlane plane = perception::FitBoxPlane(depth, det, cal.intrinsics, plane_cfg);
+              if (plane.ok) obs.normal_odom = X_odom_base.linear() * X_base_camera.linear() * plane.normal_camera;
+            }
+            map.Add(obs);
           }
         }
 
@@ -469,6 +479,13 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           for (const auto& e : map.Entries(now())) {
             if (e.id != target_entry) continue;
             door = control::DoorFromMapEntry(e.position, first_seen_from);
+            // Prefer the door plane fitted to the depth: the direction it was first seen from is off by the angle of
+            // the chair's offset from the door's axis, and that error would remain at the stop pose.
+            const Eigen::Vector2d n = e.normal.head<2>();
+            if (e.normals >= 3 && n.norm() > 0.5) {
+              door.normal_odom = n.normalized();
+              if (door.normal_odom.dot(first_seen_from.head<2>() - e.position.head<2>()) < 0) door.normal_odom *= -1.0;
+            }
             door.stamp = now();
           }
           const auto v = approach.Update(odom_now, door, now());
@@ -787,7 +804,7 @@ std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConf
       const auto it = per.find(k);
       if (it == per.end() || it->second.empty()) continue;
       const std::string key = k;
-      const bool is_max = key.size() > 4 && key.substr(key.size() - 4) == "_max";
+      const bool is_max = key.find("_max") != std::string::npos;
       const bool is_sum = key == "frames";
       double acc = is_max ? -INFINITY : 0.0;
       int n = 0;

@@ -245,6 +245,56 @@ TEST(BoxDetection, IoU) {
   EXPECT_DOUBLE_EQ(BoxIoU(empty, empty), 0.0);
 }
 
+// A door plane 3 m away turned 30 deg about the vertical, in front of a wall at 6 m: the fit recovers the door's
+// normal from the door pixels only (the wall is outside the band around the median), toward the camera.
+TEST(BoxDepth, FitBoxPlaneRecoversATurnedDoorInFrontOfAWall) {
+  CameraIntrinsics K;
+  K.width = 640;
+  K.height = 480;
+  K.fx = K.fy = 615.0;
+  K.cx = 319.5;
+  K.cy = 239.5;
+  const double yaw = 30.0 * M_PI / 180.0;
+  // Plane through (0, 0, 3) with normal n = (sin yaw, 0, -cos yaw) (toward the camera): n . (p - p0) = 0.
+  const Eigen::Vector3d n(std::sin(yaw), 0.0, -std::cos(yaw)), p0(0, 0, 3);
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(6.0f));
+  for (int r = 100; r < 400; ++r) {
+    for (int c = 250; c < 390; ++c) {
+      const Eigen::Vector3d ray((c - K.cx) / K.fx, (r - K.cy) / K.fy, 1.0);
+      depth.at<float>(r, c) = static_cast<float>(n.dot(p0) / n.dot(ray));  // z of the ray's hit
+    }
+  }
+  BoxDetection box;
+  box.x = 230;  // a loose box: wall pixels on both sides
+  box.y = 90;
+  box.width = 180;
+  box.height = 320;
+  const BoxPlane plane = FitBoxPlane(depth, box, K);
+  ASSERT_TRUE(plane.ok);
+  EXPECT_GT(plane.normal_camera.dot(n), std::cos(0.5 * M_PI / 180.0));  // within half a degree
+  EXPECT_LT(plane.rms_m, 1e-3);
+  EXPECT_GE(plane.points, 30);
+  // A box on the wall alone: the wall plane (facing the camera), not the door.
+  box.x = 20;
+  box.width = 150;
+  const BoxPlane wall = FitBoxPlane(depth, box, K);
+  ASSERT_TRUE(wall.ok);
+  EXPECT_GT(-wall.normal_camera.z(), 0.999);
+  // Too small a box for min_points, and a thin strip that spans no plane.
+  box.width = 4;
+  box.height = 4;
+  EXPECT_FALSE(FitBoxPlane(depth, box, K).ok);
+  box.x = 300;
+  box.y = 100;
+  box.width = 8;
+  box.height = 300;
+  BoxPlaneConfig strip;
+  strip.stride = 1;
+  EXPECT_FALSE(FitBoxPlane(depth, box, K, strip).ok);
+  strip.band_m = 0.0;
+  EXPECT_THROW(FitBoxPlane(depth, box, K, strip), std::invalid_argument);
+}
+
 TEST(BoxDepth, BoxCutBySideBorderSeesLeftAndRightCutsOnly) {
   auto box = [](double x, double y, double w, double h) {
     BoxDetection b;

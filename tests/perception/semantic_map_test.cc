@@ -122,6 +122,23 @@ TEST(SemanticMap, EntriesWhoseMeansConvergeMerge) {
   EXPECT_EQ(map.Entries(0.4).size(), 2u);
 }
 
+TEST(SemanticMap, EntriesAverageThePlaneNormalsTheyAreGiven) {
+  SemanticMapConfig config;
+  config.min_observations = 1;
+  SemanticMap map(config);
+  SemanticObservation a{"door", 1, {1.0, 0.0, 1.0}, 0.0};
+  map.Add(a);  // no normal
+  ASSERT_EQ(map.Entries(0.0).at(0).normals, 0);
+  a.normal_odom = Eigen::Vector3d(std::cos(0.1), std::sin(0.1), 0.0);
+  map.Add(a);
+  a.normal_odom = Eigen::Vector3d(std::cos(-0.1), std::sin(-0.1), 0.0);
+  map.Add(a);
+  const SemanticMapEntry e = map.Entries(0.0).at(0);
+  EXPECT_EQ(e.normals, 2);
+  EXPECT_NEAR(e.normal.x(), 1.0, 1e-12);
+  EXPECT_NEAR(e.normal.y(), 0.0, 1e-12);
+}
+
 TEST(SemanticMap, MaxDepthDropsFarPlacements) {
   SemanticMapConfig config;
   config.min_observations = 1;

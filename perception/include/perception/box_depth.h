@@ -51,6 +51,29 @@ BoxDepth MeasureBoxDepth(const cv::Mat& depth, const BoxDetection& box, const Bo
 // By the paper's Sec. 4 argument (doors are planar, handles small) this is the object's 3D centre.
 Eigen::Vector3d BoxCentreInCamera(const BoxDetection& box, double depth_m, const CameraIntrinsics& intrinsics);
 
+// The plane of a planar object (a door) seen in its box: the depth pixels of the box shrunk by `shrink` on each
+// side, on a grid of every `stride`-th pixel, within `band_m` of the box's median depth (the door, not the wall behind
+// or the handle in front), back-projected and fitted by least squares (the smallest principal axis of the points).
+// ok = false with fewer than min_points points or when the points do not span a plane (the two larger spreads must
+// both exceed 5 cm). The normal is a unit vector in the optical camera frame pointing toward the camera (z < 0).
+// The controller needs it to stop square to the door: a map entry holds only a position.
+struct BoxPlane {
+  bool ok = false;
+  Eigen::Vector3d normal_camera = Eigen::Vector3d::Zero();
+  int points = 0;
+  double rms_m = 0.0;  // of the points' distances to the plane
+};
+struct BoxPlaneConfig {
+  double shrink = 0.15;   // [0, 0.5)
+  int stride = 4;         // >= 1
+  double band_m = 0.15;   // > 0
+  int min_points = 30;    // >= 3
+  double min_depth_m = 0.1, max_depth_m = 20.0;
+  void Validate() const;  // std::invalid_argument naming the field
+};
+BoxPlane FitBoxPlane(const cv::Mat& depth, const BoxDetection& box, const CameraIntrinsics& intrinsics,
+                     const BoxPlaneConfig& config = {});
+
 // True when the box reaches within margin_px of the image's left or right edge: the object is cut there, its box
 // centre is not its centre (the Sec. 4 assumption fails sideways), so it should not be placed in a map. Top and
 // bottom cuts are not counted: a tilted camera cuts near doors at the top, which moves the centre up but leaves its

@@ -21,6 +21,8 @@ struct SemanticObservation {
   Eigen::Vector3d p_odom = Eigen::Vector3d::Zero();
   double stamp = 0.0;  // s
   double depth_m = 0.0;  // the measured depth it was placed from; 0 = not given (max_depth_m does not apply)
+  // Unit normal of the object's plane in the odometry frame (FitBoxPlane, rotated), toward the observer; zero = none.
+  Eigen::Vector3d normal_odom = Eigen::Vector3d::Zero();
 };
 
 struct SemanticMapConfig {
@@ -50,6 +52,9 @@ struct SemanticMapEntry {
   int observations = 0;
   std::vector<int> track_ids;  // the track ids that contributed, increasing
   double last_seen = 0.0;      // latest observation stamp, s
+  // Mean of the observations' plane normals (unit; zero when none was given) and how many contributed.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  int normals = 0;
 };
 
 class SemanticMap {
@@ -75,6 +80,7 @@ class SemanticMap {
 
  private:
   void MergeInto(std::ptrdiff_t moved, double radius);
+  static void AddNormal(SemanticMapEntry* e, const Eigen::Vector3d& n);
 
   SemanticMapConfig config_;
   std::vector<SemanticMapEntry> entries_;
