@@ -333,6 +333,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   std::vector<perception::BoxDetection> detections;
   std::vector<perception::SortTrack> tracks;
   int frame = 0;
+  std::map<int, int> placed_count;  // object id -> placements of its correct detections handed to the map
   const double t0 = world.time();
   auto now = [&] { return world.time() - t0; };
   std::string end_reason = "duration";
@@ -379,6 +380,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           perception::StageTimer::ScopedStage st(&timer, "odometry_simulated");
           odom_now = t265.Update(truth);
         }
+        std::set<int> placed_this_frame;  // detections handed to the map this frame
         {
           perception::StageTimer::ScopedStage st(&timer, "semantic_map");
           const Eigen::Isometry3d X_odom_base = IsometryOf(odom_now);
@@ -397,6 +399,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
               if (plane.ok) obs.normal_odom = X_odom_base.linear() * X_base_camera.linear() * plane.normal_camera;
             }
             map.Add(obs);
+            placed_this_frame.insert(tr.detection_index);
           }
         }
 
@@ -418,6 +421,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
         mf.truth = df.truth;
         for (const auto& tr : tracks) mf.hypotheses.push_back({tr.id, tr.class_name, tr.box});
         for (const auto& match : MatchDetections(df)) {
+          if (placed_this_frame.count(match.detection)) ++placed_count[df.truth[match.truth].object_id];
           WheelchairDepthSample s;
           s.class_name = df.truth[match.truth].class_name;
           s.true_m = df.truth[match.truth].distance_m;
@@ -541,15 +545,9 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   const DriftStats wheel_drift = OdometryDrift(true_start, true_end, wheel_odom.pose(), distance);
 
   // The semantic map against the truth, in the world frame (odometry mapped with the true start).
-  // An object should be in the map when it was detected (correct class) at least min_observations times within the
-  // map's depth limit: what the map could have been given.
-  std::map<int, int> detected_count;
-  for (const auto& f : res.detection_frames) {
-    for (const auto& mm : MatchDetections(f)) {
-      const TruthBox& tb = f.truth[mm.truth];
-      if (c.map.max_depth_m <= 0.0 || tb.distance_m <= c.map.max_depth_m) ++detected_count[tb.object_id];
-    }
-  }
+  // An object should be in the map when the map was handed at least min_observations placements from correct
+  // detections of it (confirmed tracks, within the depth limit, not cut sideways): what the map had to work with.
+  // Objects the detector or SORT never delivered count in the detection and MOT figures instead.
   std::vector<MapTruthObject> truth_objects;
   for (const auto& [id, name] : I.objects.instance_names) {
     const int site = I.centre_site_of_instance.at(id);
@@ -559,7 +557,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
       if (label.instance_id == id) o.class_name = label.class_name;
     }
     o.position = Eigen::Vector3d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1], d->site_xpos[3 * site + 2]);
-    o.expected = detected_count[id] >= c.map.min_observations;
+    o.expected = placed_count[id] >= c.map.min_observations;
     truth_objects.push_back(o);
   }
   std::vector<MapEntryEstimate> estimates;
