@@ -114,10 +114,7 @@ DatasetScenarioConfig LoadDatasetScenario(const std::string& path) {
   if (f.Required<std::string>("kind") != "dataset") f.Fail("kind", "a dataset scenario has kind: dataset");
   c.name = f.Required<std::string>("name");
   f.Optional("description", &c.description);
-  c.scene_file = (dir / f.Required<std::string>("scene")).lexically_normal().string();
-  if (!fs::is_regular_file(c.scene_file)) f.Fail("scene", "no such file: " + c.scene_file);
-  c.models_dir = f.Has("models_dir") ? (dir / f.Required<std::string>("models_dir")).lexically_normal().string()
-                                     : (fs::path(c.scene_file).parent_path() / "../models").lexically_normal().string();
+  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
   auto model_file = [&](const std::string& sub, const std::string& name, const std::string& field) {
     const fs::path p = fs::path(c.models_dir) / sub / (name + ".xml");
     if (!fs::is_regular_file(p)) f.Fail(field, "unknown model '" + name + "' (no " + p.string() + ")");

@@ -13,18 +13,12 @@
 #include "sim/depth_sensor_model.h"
 #include "sim/simulated_keypoint_detector.h"
 #include "sim/simulated_omni_drive.h"
+#include "stream_seed.h"
 
 namespace scenarios {
 namespace {
 
-uint64_t StreamSeed(int seed, int frame, int stream) {
-  // SplitMix64 of (seed, frame, stream): independent, reproducible streams per frame.
-  uint64_t z = (static_cast<uint64_t>(seed) << 40) ^ (static_cast<uint64_t>(frame) << 8) ^ static_cast<uint64_t>(stream);
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+using detail::StreamSeed;
 
 double Sample(const Range& r, std::mt19937_64& rng) {
   return r.min == r.max ? r.min : std::uniform_real_distribution<double>(r.min, r.max)(rng);

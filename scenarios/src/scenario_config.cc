@@ -139,14 +139,7 @@ ScenarioConfig LoadScenario(const std::string& path) {
   }
   c.name = f.Required<std::string>("name");
   f.Optional("description", &c.description);
-  c.scene_file = (dir / f.Required<std::string>("scene")).lexically_normal().string();
-  if (!fs::is_regular_file(c.scene_file)) f.Fail("scene", "no such file: " + c.scene_file);
-  std::string models = "../models";
-  if (f.Has("models_dir")) {
-    c.models_dir = (dir / f.Required<std::string>("models_dir")).lexically_normal().string();
-  } else {
-    c.models_dir = (fs::path(c.scene_file).parent_path() / models).lexically_normal().string();
-  }
+  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
   c.duration_s = f.Positive("duration_s", c.duration_s);
   f.Optional("seeds", &c.seeds);
   c.ci_seeds = c.seeds;

@@ -75,10 +75,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
   if (f.Required<std::string>("kind") != "wheelchair") f.Fail("kind", "a wheelchair scenario has kind: wheelchair");
   c.name = f.Required<std::string>("name");
   f.Optional("description", &c.description);
-  c.scene_file = (dir / f.Required<std::string>("scene")).lexically_normal().string();
-  if (!fs::is_regular_file(c.scene_file)) f.Fail("scene", "no such file: " + c.scene_file);
-  c.models_dir = f.Has("models_dir") ? (dir / f.Required<std::string>("models_dir")).lexically_normal().string()
-                                     : (fs::path(c.scene_file).parent_path() / "../models").lexically_normal().string();
+  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
 
   if (f.Has("robot")) {
     Fields r(path, "robot", f.Node("robot"), {"model", "camera", "camera_site", "base_site"});

@@ -27,6 +27,7 @@
 #include "sim/simulated_box_detector.h"
 #include "sim/simulated_tracking_odometry.h"
 #include "sim/world.h"
+#include "stream_seed.h"
 
 namespace scenarios {
 namespace fs = std::filesystem;
@@ -36,14 +37,7 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-uint64_t StreamSeed(int seed, int frame, int stream) {
-  // SplitMix64 of (seed, frame, stream): independent, reproducible streams (as runner.cc).
-  uint64_t z = (static_cast<uint64_t>(seed) << 40) ^ (static_cast<uint64_t>(frame) << 8) ^ static_cast<uint64_t>(stream);
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
+using detail::StreamSeed;
 
 Eigen::Isometry3d SitePose(const mjModel* m, const mjData* d, int site) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -675,6 +669,34 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   return res;
 }
 
+namespace {
+
+// CLEAR MOT per seed (identities must not chain across seeds), counts added, MOTA and MOTP from the sums.
+MotStats PooledMot(const std::vector<const WheelchairSeedResult*>& seeds, const std::string& class_filter) {
+  MotStats sum;
+  double iou = 0;
+  for (const auto* s : seeds) {
+    const MotStats st = ScoreMot(s->mot_frames, 0.5, class_filter);
+    sum.frames += st.frames;
+    sum.truths += st.truths;
+    sum.matches += st.matches;
+    sum.false_positives += st.false_positives;
+    sum.misses += st.misses;
+    sum.id_switches += st.id_switches;
+    sum.fragmentations += st.fragmentations;
+    sum.truth_objects += st.truth_objects;
+    sum.track_ids += st.track_ids;
+    sum.mostly_tracked += st.mostly_tracked;
+    sum.mostly_lost += st.mostly_lost;
+    if (st.matches > 0) iou += st.motp_iou * st.matches;
+  }
+  sum.mota = sum.truths > 0 ? 1.0 - double(sum.misses + sum.false_positives + sum.id_switches) / sum.truths : NAN;
+  sum.motp_iou = sum.matches > 0 ? iou / sum.matches : NAN;
+  return sum;
+}
+
+}  // namespace
+
 std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConfig& config,
                                                     const std::vector<const WheelchairSeedResult*>& seeds) {
   (void)config;
@@ -685,7 +707,6 @@ std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConf
   std::map<std::string, std::vector<DepthSample>> median_cls, centre_cls;
   for (const auto* s : seeds) {
     frames.insert(frames.end(), s->detection_frames.begin(), s->detection_frames.end());
-    // MOT frames of different seeds must not chain identities: score per seed and add the counts.
     for (const auto& d : s->depth_samples) {
       if (std::isfinite(d.median_m)) {
         median_all.push_back({d.class_name, d.true_m, d.median_m});
@@ -733,23 +754,12 @@ std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConf
   }
 
   for (const std::string cls : {"", "door", "handle"}) {
-    MotStats sum;
-    double iou_sum = 0;
-    for (const auto* s : seeds) {
-      const MotStats st = ScoreMot(s->mot_frames, 0.5, cls);
-      sum.truths += st.truths;
-      sum.matches += st.matches;
-      sum.false_positives += st.false_positives;
-      sum.misses += st.misses;
-      sum.id_switches += st.id_switches;
-      sum.fragmentations += st.fragmentations;
-      if (st.matches > 0) iou_sum += st.motp_iou * st.matches;
-    }
+    const MotStats sum = PooledMot(seeds, cls);
     const std::string p = cls.empty() ? "" : cls + "_";
-    out[p + "mota"] = sum.truths > 0 ? 1.0 - double(sum.misses + sum.false_positives + sum.id_switches) / sum.truths : NAN;
+    out[p + "mota"] = sum.mota;
     out[p + "id_switches"] = sum.id_switches;
     out[p + "fragmentations"] = sum.fragmentations;
-    if (cls.empty()) out["motp_iou"] = sum.matches > 0 ? iou_sum / sum.matches : NAN;
+    if (cls.empty()) out["motp_iou"] = sum.motp_iou;
   }
 
   int expected = 0, missed = 0, phantoms = 0;
@@ -1016,28 +1026,11 @@ ScenarioSummary RunWheelchairScenario(const WheelchairScenarioConfig& c, Wheelch
   depth["samples"] = samples;
   j["depth"] = depth;
   for (const std::string cls : {"all", "door", "handle"}) {
-    MotStats sum;
-    double iou = 0;
-    for (const auto& r : results) {
-      const MotStats st = ScoreMot(r.mot_frames, 0.5, cls == "all" ? "" : cls);
-      sum.frames += st.frames;
-      sum.truths += st.truths;
-      sum.matches += st.matches;
-      sum.false_positives += st.false_positives;
-      sum.misses += st.misses;
-      sum.id_switches += st.id_switches;
-      sum.fragmentations += st.fragmentations;
-      sum.truth_objects += st.truth_objects;
-      sum.track_ids += st.track_ids;
-      sum.mostly_tracked += st.mostly_tracked;
-      sum.mostly_lost += st.mostly_lost;
-      if (st.matches > 0) iou += st.motp_iou * st.matches;
-    }
-    const double mota = sum.truths > 0 ? 1.0 - double(sum.misses + sum.false_positives + sum.id_switches) / sum.truths : NAN;
+    const MotStats sum = PooledMot(ptrs, cls == "all" ? "" : cls);
     j["mot"][cls] = {{"frames", sum.frames}, {"truths", sum.truths}, {"matches", sum.matches},
                      {"false_positives", sum.false_positives}, {"misses", sum.misses}, {"id_switches", sum.id_switches},
-                     {"fragmentations", sum.fragmentations}, {"mota", NumberOrNull(mota)},
-                     {"motp_iou", NumberOrNull(sum.matches > 0 ? iou / sum.matches : NAN)},
+                     {"fragmentations", sum.fragmentations}, {"mota", NumberOrNull(sum.mota)},
+                     {"motp_iou", NumberOrNull(sum.motp_iou)},
                      {"truth_objects", sum.truth_objects}, {"track_ids", sum.track_ids},
                      {"mostly_tracked", sum.mostly_tracked}, {"mostly_lost", sum.mostly_lost}};
   }

@@ -109,6 +109,17 @@ class Fields {
   std::set<std::string> allowed_;
 };
 
+// The scene file (`scene`, relative to the scenario file; it must exist) and the models folder (`models_dir`, relative
+// to the scenario file, or ../models beside the scene), shared by every scenario kind.
+inline void ReadSceneAndModels(Fields& f, const std::filesystem::path& scenario_dir, std::string* scene_file,
+                               std::string* models_dir) {
+  *scene_file = (scenario_dir / f.Required<std::string>("scene")).lexically_normal().string();
+  if (!std::filesystem::is_regular_file(*scene_file)) f.Fail("scene", "no such file: " + *scene_file);
+  *models_dir = f.Has("models_dir")
+                    ? (scenario_dir / f.Required<std::string>("models_dir")).lexically_normal().string()
+                    : (std::filesystem::path(*scene_file).parent_path() / "../models").lexically_normal().string();
+}
+
 // The pass criteria list, shared by every scenario kind: metric, "<=" or ">=", threshold, reference.
 inline std::vector<CriterionConfig> ReadCriteria(Fields& f, const std::string& key) {
   if (!f.Has(key)) f.Fail(f.Path(key), "required field missing: a scenario without pass criteria checks nothing");

@@ -282,28 +282,44 @@ ObjectTable ObjectTable::FromGeomNamePrefixes(const mjModel* model,
   return table;
 }
 
-std::map<int, int> ProjectedSilhouettePixels(const ObjectTable& objects, const mjModel* model, const mjData* data,
-                                             const perception::CameraCalibration& calibration,
-                                             const std::vector<int>& instance_ids) {
+namespace {
+
+// Points less than this in front of the camera are left out of the projections.
+constexpr double kMinDepth = 0.01;
+
+// The geoms of each wanted instance (all when `instance_ids` is empty), after checking the inputs the projections
+// need; `who` names the caller in the error.
+std::map<int, std::vector<int>> GeomsOfInstances(const char* who, const ObjectTable& objects, const mjModel* model,
+                                                 const mjData* data, const perception::CameraCalibration& calibration,
+                                                 const std::vector<int>& instance_ids) {
   const auto& K = calibration.intrinsics;
   if (!model || !data || K.width <= 0 || K.height <= 0) {
-    throw std::invalid_argument("ProjectedSilhouettePixels: needs a model, data and a calibration with an image size");
+    throw std::invalid_argument(std::string(who) + ": needs a model, data and a calibration with an image size");
   }
   const std::set<int> wanted(instance_ids.begin(), instance_ids.end());
   std::map<int, std::vector<int>> geoms_of;
   for (const auto& [g, label] : objects.by_geom) {
+    if (g < 0 || g >= model->ngeom) {
+      throw std::invalid_argument(std::string(who) + ": geom id " + std::to_string(g) + " not in the model");
+    }
     if (wanted.empty() || wanted.count(label.instance_id)) geoms_of[label.instance_id].push_back(g);
   }
+  return geoms_of;
+}
+
+}  // namespace
+
+std::map<int, int> ProjectedSilhouettePixels(const ObjectTable& objects, const mjModel* model, const mjData* data,
+                                             const perception::CameraCalibration& calibration,
+                                             const std::vector<int>& instance_ids) {
+  const auto& K = calibration.intrinsics;
+  const auto geoms_of = GeomsOfInstances("ProjectedSilhouettePixels", objects, model, data, calibration, instance_ids);
   const Eigen::Isometry3d X_camera_world = calibration.X_world_camera.inverse();
-  constexpr double kMinDepth = 0.01;
   std::map<int, int> out;
   for (const auto& [id, geoms] : geoms_of) {
     // Pixel-centre spans of each geom's silhouette per row; their union per row is the instance's.
     std::vector<std::vector<std::pair<int, int>>> spans(K.height);
     for (int g : geoms) {
-      if (g < 0 || g >= model->ngeom) {
-        throw std::invalid_argument("ProjectedSilhouettePixels: geom id " + std::to_string(g) + " not in the model");
-      }
       std::vector<Point2> uv;
       for (const auto& p : SilhouettePoints(model, data, g, X_camera_world)) {
         if (p.z() >= kMinDepth) uv.push_back(K.Project(p));
@@ -356,24 +372,13 @@ std::map<int, double> ProjectedInImageFraction(const ObjectTable& objects, const
                                               const perception::CameraCalibration& calibration,
                                               const std::vector<int>& instance_ids) {
   const auto& K = calibration.intrinsics;
-  if (!model || !data || K.width <= 0 || K.height <= 0) {
-    throw std::invalid_argument("ProjectedInImageFraction: needs a model, data and a calibration with an image size");
-  }
-  const std::set<int> wanted(instance_ids.begin(), instance_ids.end());
-  std::map<int, std::vector<int>> geoms_of;
-  for (const auto& [g, label] : objects.by_geom) {
-    if (wanted.empty() || wanted.count(label.instance_id)) geoms_of[label.instance_id].push_back(g);
-  }
+  const auto geoms_of = GeomsOfInstances("ProjectedInImageFraction", objects, model, data, calibration, instance_ids);
   const Eigen::Isometry3d X_camera_world = calibration.X_world_camera.inverse();
-  constexpr double kMinDepth = 0.01;
   std::map<int, double> out;
   for (const auto& [id, geoms] : geoms_of) {
     double u0 = std::numeric_limits<double>::infinity(), v0 = u0, u1 = -u0, v1 = -u0;
     bool behind = false;
     for (int g : geoms) {
-      if (g < 0 || g >= model->ngeom) {
-        throw std::invalid_argument("ProjectedInImageFraction: geom id " + std::to_string(g) + " not in the model");
-      }
       for (const auto& p : SilhouettePoints(model, data, g, X_camera_world)) {
         if (p.z() < kMinDepth) {
           behind = true;
