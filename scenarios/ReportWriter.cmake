@@ -3,7 +3,9 @@
 # that only read results can link it alone.
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(testbed_report STATIC ${CMAKE_CURRENT_LIST_DIR}/src/report_writer.cc)
+# src/report_html.{h,cc}: internal pieces of the three HTML pages (report.html, label_accuracy.html,
+# wheelchair.html); the page libraries below include it by relative path.
+add_library(testbed_report STATIC ${CMAKE_CURRENT_LIST_DIR}/src/report_writer.cc ${CMAKE_CURRENT_LIST_DIR}/src/report_html.cc)
 add_library(testbed::report ALIAS testbed_report)
 target_include_directories(testbed_report PUBLIC ${CMAKE_CURRENT_LIST_DIR}/include)
 target_link_libraries(testbed_report

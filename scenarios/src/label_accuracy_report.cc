@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "report_html.h"
 #include "scenarios/report_writer.h"  // EscapeXml
 
 namespace scenarios {
@@ -26,8 +27,9 @@ namespace {
 
 using nlohmann::json;
 using namespace report_format;
+using namespace report_html;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kDoc = "label accuracy JSON";
 // Scatter plots draw at most this many images; more only adds page weight, not information.
 constexpr std::size_t kMaxScatterPoints = 2000;
 
@@ -77,43 +79,7 @@ bool NaturalLess(const std::string& a, const std::string& b) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// Reading the JSON. Only the fields the header names as required throw; anything else of the wrong type
-// reads as missing.
-
-double Num(const json& obj, const char* key) {
-  if (!obj.is_object()) return kNaN;
-  const auto it = obj.find(key);
-  if (it == obj.end() || !it->is_number()) return kNaN;
-  return it->get<double>();
-}
-
-std::string Str(const json& obj, const char* key) {
-  if (!obj.is_object()) return "";
-  const auto it = obj.find(key);
-  if (it == obj.end() || it->is_null()) return "";
-  if (it->is_string()) return it->get<std::string>();
-  return it->dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-std::optional<bool> Bool(const json& obj, const char* key) {
-  if (!obj.is_object()) return std::nullopt;
-  const auto it = obj.find(key);
-  if (it == obj.end() || !it->is_boolean()) return std::nullopt;
-  return it->get<bool>();
-}
-
-const json& Field(const json& obj, const char* key) {
-  static const json kNull;
-  if (!obj.is_object()) return kNull;
-  const auto it = obj.find(key);
-  return it == obj.end() ? kNull : *it;
-}
-
-struct CriterionRow {
-  std::string name, metric, op, reference;
-  double threshold = kNaN, value = kNaN;
-  std::optional<bool> passed;
-};
+// Reading the JSON (report_html.h: Num, Str, Bool, Field, Criteria and the required fields).
 
 struct ImageRow {
   std::string part;
@@ -158,34 +124,22 @@ struct ReportData {
   std::vector<CaseData> cases;
 };
 
-[[noreturn]] void Missing(const std::string& field, const char* what) {
-  throw std::invalid_argument("label accuracy JSON: required field '" + field + "' " + what);
-}
-
 ReportData Parse(const json& j) {
   if (!j.is_object()) throw std::invalid_argument("label accuracy JSON: expected an object with 'scenario' and 'cases'");
   ReportData r;
-  const auto scenario = j.find("scenario");
-  if (scenario == j.end() || scenario->is_null()) Missing("scenario", "is missing");
-  if (!scenario->is_string()) Missing("scenario", "is not a string");
-  r.scenario = scenario->get<std::string>();
-  const auto cases = j.find("cases");
-  if (cases == j.end() || cases->is_null()) Missing("cases", "is missing");
-  if (!cases->is_array()) Missing("cases", "is not an array");
+  r.scenario = RequiredString(j, "scenario", "", kDoc);
+  const json& cases = RequiredArray(j, "cases", "", kDoc);
   r.scenario_file = Str(j, "scenario_file");
   r.description = Str(j, "description");
   r.passed = Bool(j, "passed");
   r.wall_s = Num(j, "wall_s");
 
-  for (std::size_t i = 0; i < cases->size(); ++i) {
-    const json& c = (*cases)[i];
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const json& c = cases[i];
     const std::string where = "cases[" + std::to_string(i) + "]";
-    if (!c.is_object()) Missing(where, "is not an object");
-    const auto name = c.find("name");
-    if (name == c.end() || name->is_null()) Missing(where + ".name", "is missing");
-    if (!name->is_string()) Missing(where + ".name", "is not a string");
+    if (!c.is_object()) Missing(kDoc, where, "is not an object");
     CaseData d;
-    d.name = name->get<std::string>();
+    d.name = RequiredString(c, "name", where, kDoc);
     d.description = Str(c, "description");
     d.passed = Bool(c, "passed");
     d.settings = Field(c, "settings").is_object() ? Field(c, "settings") : json::object();
@@ -196,13 +150,7 @@ ReportData Parse(const json& j) {
         if (metrics.is_object()) d.per_class.emplace_back(cls, metrics);
     std::stable_sort(d.per_class.begin(), d.per_class.end(),
                      [](const auto& a, const auto& b) { return NaturalLess(a.first, b.first); });
-    const json& criteria = Field(c, "criteria");
-    if (criteria.is_array())
-      for (const json& k : criteria) {
-        if (!k.is_object()) continue;
-        d.criteria.push_back({Str(k, "name"), Str(k, "metric"), Str(k, "op"), Str(k, "reference"),
-                              Num(k, "threshold"), Num(k, "value"), Bool(k, "passed")});
-      }
+    d.criteria = Criteria(c);
     const json& images = Field(c, "images");
     if (images.is_array())
       for (const json& im : images) {
@@ -217,26 +165,10 @@ ReportData Parse(const json& j) {
         if (!t.is_object()) continue;
         d.thumbnails.push_back({Str(t, "part"), Str(t, "caption"), Str(t, "png_base64"), Num(t, "view")});
       }
-    if (!d.passed && !d.criteria.empty()) {
-      bool all = true, known = true;
-      for (const CriterionRow& k : d.criteria) {
-        if (!k.passed) known = false;
-        else all = all && *k.passed;
-      }
-      if (!all) d.passed = false;
-      else if (known) d.passed = true;
-    }
+    if (!d.passed) d.passed = VerdictOf(d.criteria);
     r.cases.push_back(std::move(d));
   }
-  if (!r.passed && !r.cases.empty()) {
-    bool all = true, known = true;
-    for (const CaseData& d : r.cases) {
-      if (!d.passed) known = false;
-      else all = all && *d.passed;
-    }
-    if (!all) r.passed = false;
-    else if (known) r.passed = true;
-  }
+  if (!r.passed) r.passed = VerdictOf(r.cases);
   return r;
 }
 
@@ -254,22 +186,7 @@ std::optional<std::string> CleanPngBase64(const std::string& s) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// SVG plots: small pieces of report_writer.cc's plot code (fonts, ticks, legend), with a categorical x axis
-// for bar charts.
-
-constexpr double kTickFont = 11.0;
-constexpr double kLabelFont = 12.0;
-constexpr double kTitleFont = 13.0;
-constexpr double kLegendFont = 11.5;
-constexpr double kValueFont = 10.0;
-
-
-std::string Px(double v) { return FormatFixed(v, 1); }
-
-
-
-
-
+// SVG plots: report_html.h's plot frame (fonts, ticks, legend), with a categorical x axis for bar charts.
 
 enum class Symbol { kSwatch, kCircle, kLine, kDashedLine, kWhisker, kFailOutline };
 struct LegendEntry {
@@ -299,35 +216,19 @@ std::string LegendSymbolSvg(const LegendEntry& e, double x, double y) {
   return "";
 }
 
-// One plot frame: the caller sets the axes, calls Layout(), draws into `data` (clipped to the plot area) and
+// One plot: the caller sets the axes, calls Layout(), draws into `data` (clipped to the plot area) and
 // `overlay` (not clipped) with X()/Y()/SlotCentre(), then calls Render().
-class Plot {
+class Plot : public PlotFrame {
  public:
-  std::string id, css_class, title, x_label, y_label, empty_message = "no data";
   double width = 460.0, height = 300.0;  // the legend adds its rows below
   std::vector<std::string> categories;   // categorical x axis when not empty
-  Interval x_view{0.0, 1.0}, y_view{0.0, 1.0};
   std::vector<Tick> x_ticks;             // numeric axis: fixed ticks instead of automatic ones
-  double y_tick_max = std::numeric_limits<double>::infinity();  // no tick labels above (IoU 1.0)
-  bool integer_y = false;                // counts: no fractional ticks
   std::vector<LegendEntry> legend;
-  std::string data, overlay;
 
   void Layout() {
-    // Legend rows, flowed left to right across the whole width.
-    double lx = 12.0;
-    int row = 0;
-    placed_.clear();
-    for (const LegendEntry& e : legend) {
-      const double w = 26.0 + TextWidth(e.label, kLegendFont) + 14.0;
-      if (lx > 12.0 && lx + w > width - 8.0) {
-        lx = 12.0;
-        ++row;
-      }
-      placed_.push_back({&e, lx, row});
-      lx += w;
-    }
-    legend_h_ = placed_.empty() ? 0.0 : (placed_.back().row + 1) * kRowH + 6.0;
+    std::vector<std::string> labels;
+    for (const LegendEntry& e : legend) labels.push_back(e.label);
+    PlaceLegend(labels, 26.0, width);
 
     top_ = title.empty() ? 10.0 : 30.0;
     const double right = 16.0;
@@ -338,14 +239,7 @@ class Plot {
       const double band = rotate_ ? widest_cat * kSin + kTickFont * kCos + 4.0 : kTickFont;
       bottom_ = 8.0 + band + (x_label.empty() ? 0.0 : kLabelFont + 8.0) + 8.0;
       plot_h_ = std::max(40.0, height - top_ - bottom_);
-      double step = NiceStep(y_view.Span() / std::max(2.0, plot_h_ / 45.0));
-      if (integer_y) step = std::max(1.0, step);
-      y_ticks_.clear();
-      for (const Tick& t : TicksFor(y_view, step))
-        if (t.value <= y_tick_max + 1e-9) y_ticks_.push_back(t);
-      double widest = 0.0;
-      for (const Tick& t : y_ticks_) widest = std::max(widest, TextWidth(t.label, kTickFont));
-      left_ = 12.0 + (y_label.empty() ? 0.0 : kLabelFont + 6.0) + widest + 8.0;
+      LayoutYAxis(0.0);
       plot_w_ = std::max(40.0, width - left_ - right);
       if (!categories.empty()) {
         if (rotate_) left_ = std::max(left_, widest_cat * kCos - SlotWidth() / 2.0 + 6.0);
@@ -368,47 +262,13 @@ class Plot {
     }
   }
 
-  double X(double v) const { return left_ + (v - x_view.lo) * plot_w_ / x_view.Span(); }
-  double Y(double v) const { return top_ + (y_view.hi - v) * plot_h_ / y_view.Span(); }
   double SlotWidth() const { return plot_w_ / static_cast<double>(std::max<std::size_t>(1, categories.size())); }
   double SlotCentre(std::size_t i) const { return left_ + (static_cast<double>(i) + 0.5) * SlotWidth(); }
-  double Left() const { return left_; }
-  double Right() const { return left_ + plot_w_; }
-  double Top() const { return top_; }
-  double Bottom() const { return top_ + plot_h_; }
 
   std::string Render(bool any_data) const {
-    const double total_h = height + legend_h_;
-    const std::string clip = id + "-clip";
-    std::string s;
-    s += "<svg class=\"plot " + css_class + "\" id=\"" + id + "\" width=\"" + Px(width) + "\" height=\"" +
-         Px(total_h) + "\" viewBox=\"0 0 " + Px(width) + " " + Px(total_h) + "\" role=\"img\" aria-label=\"" +
-         EscapeXml(title) + "\">\n";
-    s += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" +
-         Px(plot_w_) + "\" height=\"" + Px(plot_h_) + "\"/></clipPath></defs>\n";
-    s += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-    s += "<rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" + Px(plot_w_) + "\" height=\"" +
-         Px(plot_h_) + "\" fill=\"#fbfbfc\"/>\n";
-    std::string grid;
-    for (const Tick& t : y_ticks_) grid += "M" + Px(left_) + " " + Px(Y(t.value)) + "H" + Px(left_ + plot_w_);
-    for (const Tick& t : x_ticks_) grid += "M" + Px(X(t.value)) + " " + Px(top_) + "V" + Px(top_ + plot_h_);
-    if (!grid.empty()) s += "<path d=\"" + grid + "\" stroke=\"#e2e4e8\" stroke-width=\"1\" fill=\"none\"/>\n";
-    s += "<g clip-path=\"url(#" + clip + ")\">\n" + data + "</g>\n" + overlay;
-    if (!any_data) {
-      s += "<text x=\"" + Px(left_ + plot_w_ / 2) + "\" y=\"" + Px(top_ + plot_h_ / 2) + "\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#888\" text-anchor=\"middle\">" + EscapeXml(empty_message) +
-           "</text>\n";
-    }
-    s += "<rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" + Px(plot_w_) + "\" height=\"" +
-         Px(plot_h_) + "\" fill=\"none\" stroke=\"#555\" stroke-width=\"1\"/>\n";
-    std::string marks;
-    std::string labels = "<g font-size=\"" + FormatFixed(kTickFont, 0) + "\" fill=\"#333\">";
-    const double base = top_ + plot_h_;
-    for (const Tick& t : x_ticks_) {
-      marks += "M" + Px(X(t.value)) + " " + Px(base) + "v4";
-      labels += "<text x=\"" + Px(X(t.value)) + "\" y=\"" + Px(base + 6 + kTickFont) + "\" text-anchor=\"middle\">" +
-                EscapeXml(t.label) + "</text>";
-    }
+    // The categorical axis: its labels cut to 24 glyphs (the whole name in a tooltip), turned when crowded.
+    std::string marks, labels;
+    const double base = Bottom();
     for (std::size_t i = 0; i < categories.size(); ++i) {
       const double x = SlotCentre(i);
       marks += "M" + Px(x) + " " + Px(base) + "v4";
@@ -423,50 +283,13 @@ class Plot {
                   full + "</title>" + shown + "</text>";
       }
     }
-    for (const Tick& t : y_ticks_) {
-      marks += "M" + Px(left_) + " " + Px(Y(t.value)) + "h-4";
-      labels += "<text x=\"" + Px(left_ - 7) + "\" y=\"" + Px(Y(t.value) + 0.35 * kTickFont) +
-                "\" text-anchor=\"end\">" + EscapeXml(t.label) + "</text>";
-    }
-    labels += "</g>\n";
-    s += "<path d=\"" + marks + "\" stroke=\"#555\" fill=\"none\"/>\n" + labels;
-    if (!x_label.empty()) {
-      s += "<text x=\"" + Px(left_ + plot_w_ / 2) + "\" y=\"" + Px(height - 10) + "\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#222\" text-anchor=\"middle\">" + EscapeXml(x_label) +
-           "</text>\n";
-    }
-    if (!y_label.empty()) {
-      const double x = 12.0 + kLabelFont * 0.8, y = top_ + plot_h_ / 2;
-      s += "<text transform=\"translate(" + Px(x) + " " + Px(y) + ") rotate(-90)\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#222\" text-anchor=\"middle\">" + EscapeXml(y_label) +
-           "</text>\n";
-    }
-    if (!title.empty()) {
-      s += "<text x=\"" + Px(left_) + "\" y=\"" + Px(top_ - 10) + "\" font-size=\"" + FormatFixed(kTitleFont, 0) +
-           "\" font-weight=\"600\" fill=\"#111\">" + EscapeXml(title) + "</text>\n";
-    }
-    if (!placed_.empty()) {
-      s += "<g class=\"legend\" font-size=\"" + FormatFixed(kLegendFont, 1) + "\" fill=\"#222\">";
-      for (const Placed& e : placed_) {
-        const double y_mid = height + e.row * kRowH + kRowH / 2;
-        s += LegendSymbolSvg(*e.entry, e.x, y_mid);
-        s += "<text x=\"" + Px(e.x + 26) + "\" y=\"" + Px(y_mid + 0.35 * kLegendFont) + "\">" +
-             EscapeXml(e.entry->label) + "</text>";
-      }
-      s += "</g>\n";
-    }
-    return s + "</svg>\n";
+    return RenderFrame(any_data, width, height, marks, labels,
+                       [this](std::size_t i, double x, double y) { return LegendSymbolSvg(legend[i], x, y); });
   }
 
  private:
-  static constexpr double kRowH = 17.0;
   static constexpr double kSin = 0.573576;  // sin 35 deg
   static constexpr double kCos = 0.819152;
-  struct Placed {
-    const LegendEntry* entry;
-    double x;
-    int row;
-  };
 
   static std::string AxisLabel(const std::string& s) {
     std::size_t glyphs = 0, cut = std::string::npos;
@@ -477,25 +300,11 @@ class Plot {
     return glyphs <= 24 ? s : s.substr(0, cut) + "\u2026";
   }
 
-  double left_ = 0.0, top_ = 0.0, plot_w_ = 0.0, plot_h_ = 0.0, bottom_ = 0.0, legend_h_ = 0.0;
+  double bottom_ = 0.0;
   bool rotate_ = false;
-  std::vector<Tick> x_ticks_, y_ticks_;
-  std::vector<Placed> placed_;
 };
 
-// Text with a white halo: readable over bars, whiskers and grid alike.
-std::string HaloText(double x, double y, const std::string& text, const std::string& anchor, bool vertical,
-                     const std::string& fill = "#222") {
-  std::string s = "<text x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" font-size=\"" + FormatFixed(kValueFont, 0) +
-                  "\" fill=\"" + fill + "\" text-anchor=\"" + anchor +
-                  "\" stroke=\"#fff\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\"";
-  if (vertical) s += " dy=\"0.35em\" transform=\"rotate(-90 " + Px(x) + " " + Px(y) + ")\"";
-  return s + ">" + EscapeXml(text) + "</text>\n";
-}
-
-// Okabe-Ito, as in report.html.
-constexpr const char* kPassColour = "#1a7f37";
-constexpr const char* kFailColour = "#c62828";
+// Okabe-Ito, as in report.html (kPassColour, kFailColour: report_html.h).
 constexpr const char* kMaskColour = "#0072B2";
 constexpr const char* kBboxColour = "#E69F00";
 constexpr const char* kNominalColour = "#D55E00";
@@ -571,8 +380,8 @@ std::string RenderBarChart(const BarChart& c, const std::string& id) {
       const bool failed = i < s.failed.size() && s.failed[i];
       if (!std::isfinite(v)) {
         const bool fits = TextWidth("n/a", kValueFont) <= bw - 1.0;
-        p.overlay += fits ? HaloText(cx, y0 - 4.0, "n/a", "middle", false, "#777")
-                          : HaloText(cx, y0 - 3.0, "n/a", "start", true, "#777");
+        p.overlay += fits ? HaloText(cx, y0 - 4.0, "n/a", "middle", "#777")
+                          : HaloText(cx, y0 - 3.0, "n/a", "start", "#777", false, kValueFont, /*vertical=*/true);
         continue;
       }
       const double yv = p.Y(v);
@@ -615,7 +424,7 @@ std::string RenderBarChart(const BarChart& c, const std::string& id) {
             }
           }
         }
-        p.overlay += HaloText(cx, label_top - 4.0, label, "middle", false);
+        p.overlay += HaloText(cx, label_top - 4.0, label, "middle");
       }
     }
   }
@@ -650,10 +459,6 @@ std::string HslHex(double h_deg, double s, double l) {
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(std::lround((r + m) * 255)),
                 static_cast<int>(std::lround((g + m) * 255)), static_cast<int>(std::lround((b + m) * 255)));
   return buf;
-}
-
-std::string Plural(std::size_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
 std::string Degrees(double v) { return FormatForTable(v) + "\u00b0"; }
@@ -778,46 +583,19 @@ class LabelAccuracyPage {
   }
 
   std::string Render() {
-    const std::string verdict = !r_.passed ? "UNKNOWN" : *r_.passed ? "PASS" : "FAIL";
-    std::string h;
-    h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    h += "<title>" + EscapeXml(r_.scenario) + " \u2013 label accuracy \u2013 " + verdict + "</title>\n";
-    h += "<style>\n" + Css() + "</style>\n</head>\n<body>\n";
-    h += Header(verdict);
+    std::string h =
+        PageStart(EscapeXml(r_.scenario) + " \u2013 label accuracy \u2013 " + VerdictText(r_.passed), Css());
+    h += Header();
     h += CriteriaSection();
     h += SideBySideSection();
     h += SettingsEffectSection();
     for (std::size_t i = 0; i < r_.cases.size(); ++i) h += CaseSection(i);
-    h += "</body>\n</html>\n";
-    return h;
+    return h + kPageEnd;
   }
 
  private:
   static std::string Css() {
-    return "body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,'DejaVu Sans','Liberation Sans',Arial,"
-           "sans-serif;margin:20px 24px;color:#222;background:#f3f4f6;font-size:14px}\n"
-           "header{display:flex;flex-wrap:wrap;align-items:center;gap:8px 14px;margin-bottom:6px}\n"
-           "h1{font-size:22px;margin:0;word-break:break-all}\n"
-           "h2{font-size:17px;margin:0 0 10px}\n"
-           "h3{font-size:15px;margin:14px 0 6px}\n"
-           ".badge{display:inline-block;padding:3px 12px;border-radius:4px;font-weight:700;color:#fff;"
-           "font-size:15px;letter-spacing:.04em}\n"
-           ".badge.small{font-size:12px;padding:2px 8px;vertical-align:2px;margin-left:8px}\n"
-           ".badge.pass{background:" + std::string(kPassColour) + "}.badge.fail{background:" + kFailColour +
-           "}.badge.unknown{background:#777}\n"
-           ".meta{color:#444;width:100%}.meta span{margin-right:18px}\n"
-           ".desc{margin:4px 0 0;color:#333;max-width:1100px}\n"
-           "nav{margin:6px 0 0;font-size:13px}nav a{margin-right:14px;color:#0b57a4}\n"
-           "section{background:#fff;border:1px solid #dcdfe4;border-radius:6px;padding:12px 16px;margin:14px 0}\n"
-           ".scroll{overflow-x:auto}\n"
-           "table{border-collapse:collapse;font-size:13px}\n"
-           "th,td{border:1px solid #dcdfe4;padding:4px 9px;text-align:left;vertical-align:top}\n"
-           "th{background:#f0f2f5;font-weight:600}\n"
-           "td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
-           "td.pass{color:" + std::string(kPassColour) + ";font-weight:700}td.fail{color:" + kFailColour +
-           ";font-weight:700}td.na{color:#777}\n"
-           "tr.failrow td{background:#fdecea}\n"
+    return CssResultPage() +
            "td.failcell{background:#fdecea;color:" + std::string(kFailColour) + ";font-weight:700;"
            "box-shadow:inset 0 0 0 2px " + kFailColour + "}\n"
            "td.judged{font-weight:700}\n"
@@ -831,21 +609,14 @@ class LabelAccuracyPage {
            "figure{margin:0;border:1px solid #dcdfe4;border-radius:4px;padding:4px;background:#fafafa}\n"
            "figure img{display:block;width:100%;height:auto;background:#eee;image-rendering:auto}\n"
            "figure .bad{padding:30px 4px;text-align:center;color:#888;background:#eee;font-size:12px}\n"
-           "figcaption{font-size:12px;color:#333;margin-top:3px;word-break:break-word}\n"
-           "svg.plot{display:block;max-width:100%;height:auto;margin:6px 0}\n"
-           "svg text{font-family:inherit}\n";
-  }
-
-  static std::string Badge(const std::optional<bool>& passed, bool small) {
-    const std::string cls = std::string("badge ") + (small ? "small " : "");
-    if (!passed) return "<span class=\"" + cls + "unknown\">n/a</span>";
-    return *passed ? "<span class=\"" + cls + "pass\">PASS</span>" : "<span class=\"" + cls + "fail\">FAIL</span>";
+           "figcaption{font-size:12px;color:#333;margin-top:3px;word-break:break-word}\n" +
+           CssPlots();
   }
 
   std::string NextId(const std::string& kind) { return "lp-" + kind + "-" + std::to_string(next_id_++); }
   static std::string CaseAnchor(std::size_t i) { return "case-" + std::to_string(i); }
 
-  std::string Header(const std::string& verdict) const {
+  std::string Header() const {
     std::size_t images = 0, criteria = 0, failed = 0;
     for (const CaseData& c : r_.cases) {
       images += c.images.size();
@@ -853,8 +624,7 @@ class LabelAccuracyPage {
       for (const CriterionRow& k : c.criteria) failed += k.passed == false;
     }
     std::string h = "<header>\n<h1>" + EscapeXml(r_.scenario) + " \u2013 label accuracy</h1>\n";
-    h += "<span class=\"badge " + std::string(verdict == "PASS" ? "pass" : verdict == "FAIL" ? "fail" : "unknown") +
-         "\">" + verdict + "</span>\n<div class=\"meta\">";
+    h += VerdictBadge(r_.passed) + "\n<div class=\"meta\">";
     if (!r_.scenario_file.empty()) h += "<span>file: <code>" + EscapeXml(r_.scenario_file) + "</code></span>";
     h += "<span>cases: " + std::to_string(r_.cases.size()) + "</span>";
     h += "<span>image records: " + std::to_string(images) + "</span>";
@@ -876,9 +646,7 @@ class LabelAccuracyPage {
     std::string rows;
     for (const CaseData& c : r_.cases)
       for (const CriterionRow& k : c.criteria) {
-        const std::string result = !k.passed ? "<td class=\"na\">n/a</td>"
-                                   : *k.passed ? "<td class=\"pass\">pass</td>"
-                                               : "<td class=\"fail\">FAIL</td>";
+        const std::string result = YesNoCell(k.passed, "pass", "FAIL");
         rows += std::string("<tr") + (k.passed == false ? " class=\"failrow\"" : "") + "><td>" + EscapeXml(c.name) +
                 "</td><td>" + EscapeXml(k.name) + "</td><td><code>" + EscapeXml(k.metric) + "</code></td><td>" +
                 EscapeXml(k.op) + "</td><td class=\"num\">" + FormatForTable(k.threshold) +
@@ -897,7 +665,7 @@ class LabelAccuracyPage {
     std::string head = "<tr><th></th>";
     for (std::size_t i = 0; i < r_.cases.size(); ++i)
       head += "<th><a href=\"#" + CaseAnchor(i) + "\">" + EscapeXml(r_.cases[i].name) + "</a> " +
-              Badge(r_.cases[i].passed, true) + "</th>";
+              SmallBadge(r_.cases[i].passed) + "</th>";
     head += "</tr>\n";
 
     // Settings: cells that differ from the first case are what that case is about.
@@ -1092,7 +860,7 @@ class LabelAccuracyPage {
     std::size_t failed = 0;
     for (const CriterionRow& k : c.criteria) failed += k.passed == false;
     std::string h = "<section class=\"case\" id=\"" + CaseAnchor(index) + "\">\n<h2>Case: " + EscapeXml(c.name) +
-                    Badge(c.passed, true) + "</h2>\n";
+                    SmallBadge(c.passed) + "</h2>\n";
     if (!c.description.empty()) h += "<p class=\"desc\">" + EscapeXml(c.description) + "</p>\n";
     h += "<p class=\"note\">" + std::to_string(c.images.size()) + " image records, " +
          std::to_string(c.per_class.size()) + " classes, label yield " + FormatForTable(Num(c.overall, "label_yield")) +
@@ -1330,7 +1098,7 @@ class LabelAccuracyPage {
       p.overlay += HaloText(p.Right() - 6.0, p.Top() + 14.0,
                             Plural(overflow, "image") + " above " +
                                 FormatShort(end) + " mm not shown (max " + FormatShort(v.back()) + " mm)",
-                            "end", false);
+                            "end");
     return p.Render(true);
   }
 

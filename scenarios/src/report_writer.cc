@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include "report_html.h"
+
 namespace scenarios {
 
 namespace report_format {
@@ -106,6 +108,7 @@ std::vector<Tick> TicksFor(const Interval& r, double step) {
 namespace {
 
 using namespace report_format;
+using namespace report_html;
 
 using nlohmann::json;
 
@@ -339,15 +342,7 @@ void WriteJUnit(const std::string& path, const ScenarioSummary& summary, const s
 
 namespace {
 
-constexpr double kTickFont = 11.0;
-constexpr double kLabelFont = 12.0;
-constexpr double kTitleFont = 13.0;
-constexpr double kLegendFont = 11.5;
-// Average glyph advance of the sans-serif fonts a browser falls back to, in em; used only for layout.
-
-
-// Coordinates in pixels, one decimal: finer is invisible and only makes the page heavier.
-std::string Px(double v) { return FormatFixed(v, 1); }
+// Fonts and Px: report_html.h.
 
 struct Vec2 {
   double x = 0.0;
@@ -713,8 +708,6 @@ std::string RenderPlot(const PlotSpec& p) {
 
 // Okabe-Ito, reordered so the first objects get the most distinct hues; safe for colour-blind readers.
 const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#999933"};
-constexpr const char* kPassColour = "#1a7f37";
-constexpr const char* kFailColour = "#c62828";
 
 // Lost-track intervals [t at the first invalid sample, t at the next valid one (or the last sample)].
 std::vector<std::pair<double, double>> LostIntervals(const ObjectTrajectory& o) {
@@ -763,41 +756,24 @@ class ReportPage {
   }
 
   std::string Render() {
-    std::string h;
-    h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    h += "<title>" + EscapeXml(summary_.scenario_name) + " \u2013 " + (summary_.passed ? "PASSED" : "FAILED") +
-         "</title>\n";
-    h += "<style>\n" + Css() + "</style>\n</head>\n<body>\n";
+    std::string h =
+        PageStart(EscapeXml(summary_.scenario_name) + " \u2013 " + (summary_.passed ? "PASSED" : "FAILED"), Css());
     h += Header();
     h += CriteriaSection();
     h += MetricsSection();
     h += RunsTableSection();
     h += TimingsSection();
     h += PerRunPlotsSection();
-    h += "</body>\n</html>\n";
-    return h;
+    return h + kPageEnd;
   }
 
  private:
   static std::string Css() {
-    return "body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,'DejaVu Sans','Liberation Sans',Arial,"
-           "sans-serif;margin:20px 24px;color:#222;background:#f3f4f6;font-size:14px}\n"
-           "header{display:flex;flex-wrap:wrap;align-items:center;gap:8px 14px;margin-bottom:6px}\n"
-           "h1{font-size:22px;margin:0;word-break:break-all}\n"
-           "h2{font-size:17px;margin:0 0 10px}\n"
-           "h3{font-size:15px;margin:0;display:inline}\n"
-           ".badge{display:inline-block;padding:3px 12px;border-radius:4px;font-weight:700;color:#fff;"
-           "font-size:15px;letter-spacing:.04em}\n"
-           ".badge.pass{background:" + std::string(kPassColour) + "}.badge.fail{background:" + kFailColour + "}\n"
+    return CssFrame() + "h3{font-size:15px;margin:0;display:inline}\n" + CssBadge() +
+           ".badge.pass{background:" + kPassColour + "}.badge.fail{background:" + kFailColour + "}\n"
            ".meta{color:#444;width:100%}.meta span{margin-right:18px}\n"
-           "nav{margin:4px 0 0;font-size:13px}nav a{margin-right:14px;color:#0b57a4}\n"
-           "section{background:#fff;border:1px solid #dcdfe4;border-radius:6px;padding:12px 16px;margin:14px 0}\n"
-           ".scroll{overflow-x:auto}\n"
-           "table{border-collapse:collapse;font-size:13px}\n"
-           "th,td{border:1px solid #dcdfe4;padding:4px 9px;text-align:left;vertical-align:top}\n"
-           "th{background:#f0f2f5;font-weight:600}\n"
-           "td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
+           "nav{margin:4px 0 0;font-size:13px}nav a{margin-right:14px;color:#0b57a4}\n" +
+           CssTables() +
            "td.pass{color:" + std::string(kPassColour) + ";font-weight:700}td.fail{color:" + kFailColour +
            ";font-weight:700}\n"
            "tr.failrow td{background:#fdecea}\n"
@@ -808,9 +784,8 @@ class ReportPage {
            ".card.aborted{border-color:" + std::string(kFailColour) + "}\n"
            ".card .status{font-size:12.5px;margin-left:8px;font-weight:600}\n"
            ".card .status.ok{color:" + std::string(kPassColour) + "}.card .status.bad{color:" + kFailColour + "}\n"
-           ".card p.reason{color:" + std::string(kFailColour) + ";margin:4px 0;font-size:13px}\n"
-           "svg.plot{display:block;max-width:100%;height:auto;margin:6px 0}\n"
-           "svg text{font-family:inherit}\n";
+           ".card p.reason{color:" + std::string(kFailColour) + ";margin:4px 0;font-size:13px}\n" +
+           CssPlots();
   }
 
   std::string ColourOf(const std::string& object_name) const {

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "report_html.h"
 #include "scenarios/report_writer.h"  // EscapeXml
 
 namespace scenarios {
@@ -20,8 +21,9 @@ namespace {
 
 using nlohmann::json;
 using namespace report_format;
+using namespace report_html;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kDoc = "wheelchair JSON";
 constexpr double kPi = 3.14159265358979323846;
 // The depth scatter draws at most this many points; more only adds page weight, not information.
 constexpr std::size_t kMaxScatterPoints = 3000;
@@ -31,48 +33,12 @@ constexpr std::size_t kMaxMaps = 12;
 constexpr std::size_t kMaxPathPoints = 4000;
 
 // ------------------------------------------------------------------------------------------------------------
-// Reading the JSON. Only the fields the header names as required throw; anything else of the wrong type
-// reads as missing.
-
-double Num(const json& obj, const char* key) {
-  if (!obj.is_object()) return kNaN;
-  const auto it = obj.find(key);
-  if (it == obj.end() || !it->is_number()) return kNaN;
-  return it->get<double>();
-}
+// Reading the JSON (report_html.h: Num, Str, Bool, Field, Criteria and the required fields).
 
 double NumAt(const json& arr, std::size_t i) {
   if (!arr.is_array() || i >= arr.size() || !arr[i].is_number()) return kNaN;
   return arr[i].get<double>();
 }
-
-std::string Str(const json& obj, const char* key) {
-  if (!obj.is_object()) return "";
-  const auto it = obj.find(key);
-  if (it == obj.end() || it->is_null()) return "";
-  if (it->is_string()) return it->get<std::string>();
-  return it->dump(-1, ' ', false, json::error_handler_t::replace);
-}
-
-std::optional<bool> Bool(const json& obj, const char* key) {
-  if (!obj.is_object()) return std::nullopt;
-  const auto it = obj.find(key);
-  if (it == obj.end() || !it->is_boolean()) return std::nullopt;
-  return it->get<bool>();
-}
-
-const json& Field(const json& obj, const char* key) {
-  static const json kNull;
-  if (!obj.is_object()) return kNull;
-  const auto it = obj.find(key);
-  return it == obj.end() ? kNull : *it;
-}
-
-struct CriterionRow {
-  std::string name, metric, op, reference;
-  double threshold = kNaN, value = kNaN;
-  std::optional<bool> passed;
-};
 
 struct Pt {
   double x = kNaN, y = kNaN;
@@ -146,10 +112,6 @@ struct ReportData {
   std::vector<SeedData> seeds;
 };
 
-[[noreturn]] void Missing(const std::string& field, const char* what) {
-  throw std::invalid_argument("wheelchair JSON: required field '" + field + "' " + what);
-}
-
 std::vector<Pt> ParsePath(const json& j) {
   std::vector<Pt> out;
   if (!j.is_array()) return out;
@@ -173,10 +135,10 @@ const json& ObjectOrNull(const json& obj, const char* key) {
 }
 
 SeedData ParseSeed(const json& s, const std::string& where) {
-  if (!s.is_object()) Missing(where, "is not an object");
+  if (!s.is_object()) Missing(kDoc, where, "is not an object");
   const auto seed = s.find("seed");
-  if (seed == s.end() || seed->is_null()) Missing(where + ".seed", "is missing");
-  if (!seed->is_number_integer()) Missing(where + ".seed", "is not an integer");
+  if (seed == s.end() || seed->is_null()) Missing(kDoc, where + ".seed", "is missing");
+  if (!seed->is_number_integer()) Missing(kDoc, where + ".seed", "is not an integer");
   SeedData d;
   d.seed = seed->is_number_unsigned() ? static_cast<long long>(seed->get<unsigned long long>()) : seed->get<long long>();
   d.completed = Bool(s, "completed");
@@ -236,39 +198,21 @@ SeedData ParseSeed(const json& s, const std::string& where) {
 ReportData Parse(const json& j) {
   if (!j.is_object()) throw std::invalid_argument("wheelchair JSON: expected an object with 'scenario' and 'seeds'");
   ReportData r;
-  const auto scenario = j.find("scenario");
-  if (scenario == j.end() || scenario->is_null()) Missing("scenario", "is missing");
-  if (!scenario->is_string()) Missing("scenario", "is not a string");
-  r.scenario = scenario->get<std::string>();
-  const auto seeds = j.find("seeds");
-  if (seeds == j.end() || seeds->is_null()) Missing("seeds", "is missing");
-  if (!seeds->is_array()) Missing("seeds", "is not an array");
+  r.scenario = RequiredString(j, "scenario", "", kDoc);
+  const json& seeds = RequiredArray(j, "seeds", "", kDoc);
   r.scenario_file = Str(j, "scenario_file");
   r.description = Str(j, "description");
   r.mode = Str(j, "mode");
   r.passed = Bool(j, "passed");
   r.wall_s = Num(j, "wall_s");
-  if (const json& criteria = Field(j, "criteria"); criteria.is_array())
-    for (const json& k : criteria) {
-      if (!k.is_object()) continue;
-      r.criteria.push_back({Str(k, "name"), Str(k, "metric"), Str(k, "op"), Str(k, "reference"), Num(k, "threshold"),
-                            Num(k, "value"), Bool(k, "passed")});
-    }
+  r.criteria = Criteria(j);
   r.metrics = ObjectOrNull(j, "metrics");
   if (Field(j, "reference_table").is_array()) r.reference_table = Field(j, "reference_table");
   r.detection = ObjectOrNull(j, "detection");
   r.depth = ObjectOrNull(j, "depth");
   r.mot = ObjectOrNull(j, "mot");
-  for (std::size_t i = 0; i < seeds->size(); ++i) r.seeds.push_back(ParseSeed((*seeds)[i], "seeds[" + std::to_string(i) + "]"));
-  if (!r.passed && !r.criteria.empty()) {
-    bool all = true, known = true;
-    for (const CriterionRow& k : r.criteria) {
-      if (!k.passed) known = false;
-      else all = all && *k.passed;
-    }
-    if (!all) r.passed = false;
-    else if (known) r.passed = true;
-  }
+  for (std::size_t i = 0; i < seeds.size(); ++i) r.seeds.push_back(ParseSeed(seeds[i], "seeds[" + std::to_string(i) + "]"));
+  if (!r.passed) r.passed = VerdictOf(r.criteria);
   return r;
 }
 
@@ -284,17 +228,9 @@ std::vector<std::string> ClassOrder(const json& obj) {
 }
 
 // ------------------------------------------------------------------------------------------------------------
-// SVG pieces.
+// SVG pieces (fonts, Px, the plot frame: report_html.h).
 
-constexpr double kTickFont = 11.0;
-constexpr double kLabelFont = 12.0;
-constexpr double kTitleFont = 13.0;
-constexpr double kLegendFont = 11.5;
-constexpr double kValueFont = 10.0;
-
-// Okabe-Ito, as in report.html.
-constexpr const char* kPassColour = "#1a7f37";
-constexpr const char* kFailColour = "#c62828";
+// Okabe-Ito, as in report.html (kPassColour, kFailColour: report_html.h).
 constexpr const char* kMedianColour = "#0072B2";
 constexpr const char* kCentreColour = "#D55E00";
 constexpr const char* kOtherMethodColour = "#009E73";
@@ -303,8 +239,6 @@ constexpr const char* kWheelColour = "#E69F00";
 constexpr const char* kEntryColour = "#0072B2";
 constexpr const char* kUnexpectedColour = "#9a9a9a";
 constexpr const char* kHistColour = "#56B4E9";
-
-std::string Px(double v) { return FormatFixed(v, 1); }
 
 // Marker outlines as path data, so that a whole series is one <path>.
 enum class Shape { kCircle, kTriangle, kSquare };
@@ -360,22 +294,17 @@ struct LegendEntry {
   std::string label, glyph;
 };
 
-// One plot frame, in the manner of label_accuracy_report.cc's: the caller sets the axes, calls Layout(),
-// draws into `data` (clipped to the plot area) and `overlay` (not clipped) with X() / Y(), then calls Render().
+// One plot, in the manner of label_accuracy_report.cc's: the caller sets the axes, calls Layout(), draws into
+// `data` (clipped to the plot area) and `overlay` (not clipped) with X() / Y(), then calls Render().
 // With plot_w / plot_h set (the top-down map), the plot area has that size and the frame grows around it.
-class Plot {
+class Plot : public PlotFrame {
  public:
-  std::string id, css_class, title, x_label, y_label, empty_message = "no data";
   double width = 560.0, height = 330.0;  // without the legend, which adds its rows below
   double plot_w = 0.0, plot_h = 0.0;     // > 0: fixed plot area (width and height follow)
   double min_width = 0.0;
-  Interval x_view{0.0, 1.0}, y_view{0.0, 1.0};
   double x_step = 0.0, y_step = 0.0;  // > 0: fixed tick steps
-  double y_tick_max = std::numeric_limits<double>::infinity();
   double x_tick_max = std::numeric_limits<double>::infinity();
-  bool integer_y = false;
   std::vector<LegendEntry> legend;
-  std::string data, overlay;
 
   void Layout() {
     top_ = title.empty() ? 10.0 : 30.0;
@@ -383,14 +312,7 @@ class Plot {
     bottom_ = 8.0 + kTickFont + (x_label.empty() ? 0.0 : kLabelFont + 8.0) + 8.0;
     const bool fixed = plot_w > 0.0 && plot_h > 0.0;
     plot_h_ = fixed ? plot_h : std::max(40.0, height - top_ - bottom_);
-    double ys = y_step > 0.0 ? y_step : NiceStep(y_view.Span() / std::max(2.0, plot_h_ / 45.0));
-    if (integer_y) ys = std::max(1.0, ys);
-    y_ticks_.clear();
-    for (const Tick& t : TicksFor(y_view, ys))
-      if (t.value <= y_tick_max + 1e-9) y_ticks_.push_back(t);
-    double widest = 0.0;
-    for (const Tick& t : y_ticks_) widest = std::max(widest, TextWidth(t.label, kTickFont));
-    left_ = 12.0 + (y_label.empty() ? 0.0 : kLabelFont + 6.0) + widest + 8.0;
+    LayoutYAxis(y_step);
     if (fixed) {
       plot_w_ = plot_w;
       width = std::max(min_width, left_ + plot_w_ + right);
@@ -403,111 +325,20 @@ class Plot {
     for (const Tick& t : TicksFor(x_view, xs))
       if (t.value <= x_tick_max + 1e-9) x_ticks_.push_back(t);
 
-    // Legend rows, flowed left to right across the whole width.
-    double lx = 12.0;
-    placed_.clear();
-    int row = 0;
-    for (const LegendEntry& e : legend) {
-      const double w = 28.0 + TextWidth(e.label, kLegendFont) + 14.0;
-      if (lx > 12.0 && lx + w > width - 8.0) {
-        lx = 12.0;
-        ++row;
-      }
-      placed_.push_back({&e, lx, row});
-      lx += w;
-    }
-    legend_h_ = placed_.empty() ? 0.0 : (row + 1) * kRowH + 6.0;
+    std::vector<std::string> labels;
+    for (const LegendEntry& e : legend) labels.push_back(e.label);
+    PlaceLegend(labels, 28.0, width);
   }
 
-  double X(double v) const { return left_ + (v - x_view.lo) * plot_w_ / x_view.Span(); }
-  double Y(double v) const { return top_ + (y_view.hi - v) * plot_h_ / y_view.Span(); }
-  double Left() const { return left_; }
-  double Right() const { return left_ + plot_w_; }
-  double Top() const { return top_; }
-  double Bottom() const { return top_ + plot_h_; }
-
   std::string Render(bool any_data) const {
-    const double total_h = height + legend_h_;
-    const std::string clip = id + "-clip";
-    std::string s;
-    s += "<svg class=\"plot " + css_class + "\" id=\"" + id + "\" width=\"" + Px(width) + "\" height=\"" + Px(total_h) +
-         "\" viewBox=\"0 0 " + Px(width) + " " + Px(total_h) + "\" role=\"img\" aria-label=\"" + EscapeXml(title) +
-         "\">\n";
-    s += "<defs><clipPath id=\"" + clip + "\"><rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" +
-         Px(plot_w_) + "\" height=\"" + Px(plot_h_) + "\"/></clipPath></defs>\n";
-    s += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-    s += "<rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" + Px(plot_w_) + "\" height=\"" + Px(plot_h_) +
-         "\" fill=\"#fbfbfc\"/>\n";
-    std::string grid;
-    for (const Tick& t : y_ticks_) grid += "M" + Px(left_) + " " + Px(Y(t.value)) + "H" + Px(left_ + plot_w_);
-    for (const Tick& t : x_ticks_) grid += "M" + Px(X(t.value)) + " " + Px(top_) + "V" + Px(top_ + plot_h_);
-    if (!grid.empty()) s += "<path d=\"" + grid + "\" stroke=\"#e2e4e8\" stroke-width=\"1\" fill=\"none\"/>\n";
-    s += "<g clip-path=\"url(#" + clip + ")\">\n" + data + "</g>\n" + overlay;
-    if (!any_data)
-      s += "<text x=\"" + Px(left_ + plot_w_ / 2) + "\" y=\"" + Px(top_ + plot_h_ / 2) + "\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#888\" text-anchor=\"middle\">" + EscapeXml(empty_message) +
-           "</text>\n";
-    s += "<rect x=\"" + Px(left_) + "\" y=\"" + Px(top_) + "\" width=\"" + Px(plot_w_) + "\" height=\"" + Px(plot_h_) +
-         "\" fill=\"none\" stroke=\"#555\" stroke-width=\"1\"/>\n";
-    std::string marks;
-    std::string labels = "<g font-size=\"" + FormatFixed(kTickFont, 0) + "\" fill=\"#333\">";
-    const double base = top_ + plot_h_;
-    for (const Tick& t : x_ticks_) {
-      marks += "M" + Px(X(t.value)) + " " + Px(base) + "v4";
-      labels += "<text x=\"" + Px(X(t.value)) + "\" y=\"" + Px(base + 6 + kTickFont) + "\" text-anchor=\"middle\">" +
-                EscapeXml(t.label) + "</text>";
-    }
-    for (const Tick& t : y_ticks_) {
-      marks += "M" + Px(left_) + " " + Px(Y(t.value)) + "h-4";
-      labels += "<text x=\"" + Px(left_ - 7) + "\" y=\"" + Px(Y(t.value) + 0.35 * kTickFont) +
-                "\" text-anchor=\"end\">" + EscapeXml(t.label) + "</text>";
-    }
-    labels += "</g>\n";
-    s += "<path d=\"" + marks + "\" stroke=\"#555\" fill=\"none\"/>\n" + labels;
-    if (!x_label.empty())
-      s += "<text x=\"" + Px(left_ + plot_w_ / 2) + "\" y=\"" + Px(height - 10) + "\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#222\" text-anchor=\"middle\">" + EscapeXml(x_label) + "</text>\n";
-    if (!y_label.empty()) {
-      const double x = 12.0 + kLabelFont * 0.8, y = top_ + plot_h_ / 2;
-      s += "<text transform=\"translate(" + Px(x) + " " + Px(y) + ") rotate(-90)\" font-size=\"" +
-           FormatFixed(kLabelFont, 0) + "\" fill=\"#222\" text-anchor=\"middle\">" + EscapeXml(y_label) + "</text>\n";
-    }
-    if (!title.empty())
-      s += "<text x=\"" + Px(left_) + "\" y=\"" + Px(top_ - 10) + "\" font-size=\"" + FormatFixed(kTitleFont, 0) +
-           "\" font-weight=\"600\" fill=\"#111\">" + EscapeXml(title) + "</text>\n";
-    if (!placed_.empty()) {
-      s += "<g class=\"legend\" font-size=\"" + FormatFixed(kLegendFont, 1) + "\" fill=\"#222\">";
-      for (const Placed& e : placed_) {
-        const double y_mid = height + e.row * kRowH + kRowH / 2;
-        s += "<g transform=\"translate(" + Px(e.x) + " " + Px(y_mid) + ")\">" + e.entry->glyph + "</g>";
-        s += "<text x=\"" + Px(e.x + 28) + "\" y=\"" + Px(y_mid + 0.35 * kLegendFont) + "\">" +
-             EscapeXml(e.entry->label) + "</text>";
-      }
-      s += "</g>\n";
-    }
-    return s + "</svg>\n";
+    return RenderFrame(any_data, width, height, "", "", [this](std::size_t i, double x, double y) {
+      return "<g transform=\"translate(" + Px(x) + " " + Px(y) + ")\">" + legend[i].glyph + "</g>";
+    });
   }
 
  private:
-  static constexpr double kRowH = 17.0;
-  struct Placed {
-    const LegendEntry* entry;
-    double x;
-    int row;
-  };
-  double left_ = 0.0, top_ = 0.0, plot_w_ = 0.0, plot_h_ = 0.0, bottom_ = 0.0, legend_h_ = 0.0;
-  std::vector<Tick> x_ticks_, y_ticks_;
-  std::vector<Placed> placed_;
+  double bottom_ = 0.0;
 };
-
-// Text with a white halo: readable over paths, markers and grid alike.
-std::string HaloText(double x, double y, const std::string& text, const std::string& anchor,
-                     const std::string& fill = "#222", bool bold = false, double font = kValueFont) {
-  return "<text x=\"" + Px(x) + "\" y=\"" + Px(y) + "\" font-size=\"" + FormatFixed(font, 0) + "\" fill=\"" + fill +
-         "\" text-anchor=\"" + anchor + "\"" + (bold ? " font-weight=\"700\"" : "") +
-         " stroke=\"#fff\" stroke-width=\"3\" stroke-linejoin=\"round\" paint-order=\"stroke\">" + EscapeXml(text) +
-         "</text>\n";
-}
 
 // ------------------------------------------------------------------------------------------------------------
 // Table cells.
@@ -516,19 +347,10 @@ std::string NumCell(double v) {
   return std::string("<td class=\"num") + (std::isfinite(v) ? "" : " na") + "\">" + FormatForTable(v) + "</td>";
 }
 
-std::string YesNoCell(const std::optional<bool>& b, const char* yes = "yes", const char* no = "no") {
-  if (!b) return "<td class=\"na\">n/a</td>";
-  return *b ? std::string("<td class=\"pass\">") + yes + "</td>" : std::string("<td class=\"fail\">") + no + "</td>";
-}
-
 std::string PoseText(const Pose& p) {
   if (!p.Valid()) return "n/a";
   return "(" + FormatFixed(p.x, 2) + ", " + FormatFixed(p.y, 2) + ") m, " +
          (std::isfinite(p.yaw) ? FormatFixed(p.yaw * 180.0 / kPi, 1) + "\u00b0" : std::string("yaw n/a"));
-}
-
-std::string Plural(std::size_t n, const std::string& noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
 }
 
 std::string MethodName(const std::string& m) {
@@ -557,13 +379,8 @@ class WheelchairPage {
   explicit WheelchairPage(ReportData data) : r_(std::move(data)) {}
 
   std::string Render() {
-    const std::string verdict = !r_.passed ? "UNKNOWN" : *r_.passed ? "PASS" : "FAIL";
-    std::string h;
-    h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    h += "<title>" + EscapeXml(r_.scenario) + " \u2013 wheelchair \u2013 " + verdict + "</title>\n";
-    h += "<style>\n" + Css() + "</style>\n</head>\n<body>\n";
-    h += Header(verdict);
+    std::string h = PageStart(EscapeXml(r_.scenario) + " \u2013 wheelchair \u2013 " + VerdictText(r_.passed), Css());
+    h += Header();
     h += CriteriaSection();
     h += ReferenceSection();
     h += MetricsSection();
@@ -572,35 +389,12 @@ class WheelchairPage {
     h += MotSection();
     for (std::size_t i = 0; i < r_.seeds.size(); ++i) h += SeedSection(i);
     h += SummarySection();
-    h += "</body>\n</html>\n";
-    return h;
+    return h + kPageEnd;
   }
 
  private:
   static std::string Css() {
-    return "body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,'DejaVu Sans','Liberation Sans',Arial,"
-           "sans-serif;margin:20px 24px;color:#222;background:#f3f4f6;font-size:14px}\n"
-           "header{display:flex;flex-wrap:wrap;align-items:center;gap:8px 14px;margin-bottom:6px}\n"
-           "h1{font-size:22px;margin:0;word-break:break-all}\n"
-           "h2{font-size:17px;margin:0 0 10px}\n"
-           "h3{font-size:15px;margin:14px 0 6px}\n"
-           ".badge{display:inline-block;padding:3px 12px;border-radius:4px;font-weight:700;color:#fff;"
-           "font-size:15px;letter-spacing:.04em}\n"
-           ".badge.small{font-size:12px;padding:2px 8px;vertical-align:2px;margin-left:8px}\n"
-           ".badge.pass{background:" + std::string(kPassColour) + "}.badge.fail{background:" + kFailColour +
-           "}.badge.unknown{background:#777}\n"
-           ".meta{color:#444;width:100%}.meta span{margin-right:18px}\n"
-           ".desc{margin:4px 0 0;color:#333;max-width:1100px}\n"
-           "nav{margin:6px 0 0;font-size:13px}nav a{margin-right:14px;color:#0b57a4}\n"
-           "section{background:#fff;border:1px solid #dcdfe4;border-radius:6px;padding:12px 16px;margin:14px 0}\n"
-           ".scroll{overflow-x:auto}\n"
-           "table{border-collapse:collapse;font-size:13px}\n"
-           "th,td{border:1px solid #dcdfe4;padding:4px 9px;text-align:left;vertical-align:top}\n"
-           "th{background:#f0f2f5;font-weight:600}\n"
-           "td.num{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}\n"
-           "td.pass{color:" + std::string(kPassColour) + ";font-weight:700}td.fail{color:" + kFailColour +
-           ";font-weight:700}td.na{color:#777}\n"
-           "tr.failrow td{background:#fdecea}\n"
+    return CssResultPage() +
            "td.reason{min-width:14em;max-width:32em}\n"
            ".note{color:#666;font-size:12.5px;margin:6px 0 0}\n"
            ".tables{display:flex;flex-wrap:wrap;gap:10px 18px;align-items:flex-start}\n"
@@ -609,15 +403,8 @@ class WheelchairPage {
            "p.seedline .ok{color:" + std::string(kPassColour) + ";font-weight:700}\n"
            ".failure{color:" + std::string(kFailColour) + ";font-weight:700}\n"
            "p.metrics{margin:2px 0 8px;font-size:12.5px;color:#333;display:flex;flex-wrap:wrap;gap:2px 14px}\n"
-           "p.metrics code{color:#555}\n"
-           "svg.plot{display:block;max-width:100%;height:auto;margin:6px 0}\n"
-           "svg text{font-family:inherit}\n";
-  }
-
-  static std::string Badge(const std::optional<bool>& passed, const char* yes = "PASS", const char* no = "FAIL") {
-    if (!passed) return "<span class=\"badge small unknown\">n/a</span>";
-    return *passed ? std::string("<span class=\"badge small pass\">") + yes + "</span>"
-                   : std::string("<span class=\"badge small fail\">") + no + "</span>";
+           "p.metrics code{color:#555}\n" +
+           CssPlots();
   }
 
   std::string NextId(const std::string& kind) { return "wr-" + kind + "-" + std::to_string(next_id_++); }
@@ -626,13 +413,12 @@ class WheelchairPage {
   bool HasDepth() const { return Field(r_.depth, "methods").is_object() || Field(r_.depth, "bands").is_array() ||
                                  Field(r_.depth, "samples").is_array() || Field(r_.depth, "sliding").is_object(); }
 
-  std::string Header(const std::string& verdict) const {
+  std::string Header() const {
     std::size_t completed = 0, failed = 0;
     for (const SeedData& s : r_.seeds) completed += s.completed == true;
     for (const CriterionRow& k : r_.criteria) failed += k.passed == false;
     std::string h = "<header>\n<h1>" + EscapeXml(r_.scenario) + "</h1>\n";
-    h += "<span class=\"badge " + std::string(verdict == "PASS" ? "pass" : verdict == "FAIL" ? "fail" : "unknown") +
-         "\">" + verdict + "</span>\n<div class=\"meta\">";
+    h += VerdictBadge(r_.passed) + "\n<div class=\"meta\">";
     if (!r_.scenario_file.empty()) h += "<span>file: <code>" + EscapeXml(r_.scenario_file) + "</code></span>";
     if (!r_.mode.empty()) h += "<span>mode: " + EscapeXml(r_.mode) + "</span>";
     h += "<span>seeds: " + std::to_string(r_.seeds.size()) + " (" + std::to_string(completed) + " completed)</span>";
@@ -659,9 +445,7 @@ class WheelchairPage {
                     "<tr><th>criterion</th><th>metric</th><th>value</th><th>op</th><th>threshold</th><th>result</th>"
                     "<th>reference</th></tr>\n";
     for (const CriterionRow& k : r_.criteria) {
-      const std::string result = !k.passed ? "<td class=\"na\">n/a</td>"
-                                 : *k.passed ? "<td class=\"pass\">pass</td>"
-                                             : "<td class=\"fail\">FAIL</td>";
+      const std::string result = YesNoCell(k.passed, "pass", "FAIL");
       h += std::string("<tr") + (k.passed == false ? " class=\"failrow\"" : "") + "><td>" + EscapeXml(k.name) +
            "</td><td><code>" + EscapeXml(k.metric) + "</code></td>" + NumCell(k.value) + "<td>" + EscapeXml(k.op) +
            "</td>" + NumCell(k.threshold) + result + "<td>" + EscapeXml(k.reference) + "</td></tr>\n";
@@ -1027,7 +811,7 @@ class WheelchairPage {
   std::string SeedSection(std::size_t index) {
     const SeedData& s = r_.seeds[index];
     std::string h = "<section class=\"seed\" id=\"" + SeedAnchor(index) + "\">\n<h2>Seed " + std::to_string(s.seed) +
-                    Badge(s.completed, "completed", "FAILED") + "</h2>\n<p class=\"seedline\">";
+                    SmallBadge(s.completed, "completed", "FAILED") + "</h2>\n<p class=\"seedline\">";
     if (s.completed == true) h += "<span class=\"ok\">completed</span>";
     else if (s.completed == false)
       h += "<span class=\"failure\">failed" + (s.failure_reason.empty() ? std::string() : ": " + EscapeXml(s.failure_reason)) +
