@@ -39,13 +39,12 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 using detail::StreamSeed;
 
-Eigen::Isometry3d SitePose(const mjModel* m, const mjData* d, int site) {
+Eigen::Isometry3d SitePose(const mjData* d, int site) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) X.linear()(r, c) = d->site_xmat[9 * site + 3 * r + c];
     X.translation()[r] = d->site_xpos[3 * site + r];
   }
-  (void)m;
   return X;
 }
 
@@ -76,7 +75,7 @@ struct RateLimiter {
 // operator), drives to each point (turning on the spot first when it points far off), turns to headings, waits.
 class ScriptedOperator {
  public:
-  ScriptedOperator(const WheelchairScenarioConfig& c) : c_(c) {}
+  explicit ScriptedOperator(const WheelchairScenarioConfig& c) : c_(c) {}
   bool done() const { return step_ >= c_.path.size(); }
   size_t step() const { return step_; }
   // Target (v, omega) for the true pose now.
@@ -255,6 +254,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   mjData* d = world.data();
   WheelchairSeedResult res;
   res.record.seed = seed;
+  res.report = {{"seed", seed}, {"completed", false}, {"failure_reason", ""}};
   perception::StageTimer timer;
 
   // Start pose of this seed.
@@ -273,14 +273,15 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   // Let the chair settle on its wheels before anything is measured.
   for (int i = 0; i < 250; ++i) {
     if (auto bad = world.Step()) {
-      res.record.failure_reason = *bad;
+      res.record.failure_reason = "settling on the wheels: " + *bad;
+      res.report["failure_reason"] = res.record.failure_reason;
       return res;
     }
   }
 
-  auto true_base = [&] { return PlanarOf(SitePose(m, d, I.base_site)); };
+  auto true_base = [&] { return PlanarOf(SitePose(d, I.base_site)); };
   // Mounting calibration of the camera on the chair (X_base_camera, optical frame): what a robot's URDF holds.
-  const Eigen::Isometry3d X_base_camera = SitePose(m, d, I.base_site).inverse() * SitePose(m, d, I.camera_site);
+  const Eigen::Isometry3d X_base_camera = SitePose(d, I.base_site).inverse() * SitePose(d, I.camera_site);
 
   sim::TrackingOdometryConfig odo_cfg = c.odometry;
   odo_cfg.seed = StreamSeed(seed, 0, 2);
@@ -339,6 +340,11 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
       const PlanarPose truth = true_base();
       distance += std::hypot(truth.x - last_truth.x, truth.y - last_truth.y);
       last_truth = truth;
+      if (camera_tick || control_tick) {
+        // The tracking camera reports far faster than either loop (T265: 200 Hz): both get a current pose.
+        perception::StageTimer::ScopedStage st(&timer, "odometry_simulated");
+        odom_now = t265.Update(truth);
+      }
 
       if (camera_tick) {
         {
@@ -369,10 +375,6 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
         {
           perception::StageTimer::ScopedStage st(&timer, "sort");
           tracks = sort.Update(detections);
-        }
-        {
-          perception::StageTimer::ScopedStage st(&timer, "odometry_simulated");
-          odom_now = t265.Update(truth);
         }
         std::set<int> placed_this_frame;  // detections handed to the map this frame
         {
@@ -594,7 +596,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   if (approach_mode) {
     // The true stop pose in front of the target door: its centre site, along the door's normal toward the start side.
     const int site = I.centre_site_of_instance.at(I.target_instance);
-    const Eigen::Isometry3d X_door = SitePose(m, d, site);
+    const Eigen::Isometry3d X_door = SitePose(d, site);
     Eigen::Vector2d n = X_door.linear().col(0).head<2>().normalized();
     const Eigen::Vector2d centre = X_door.translation().head<2>();
     if (n.dot(Eigen::Vector2d(true_start.x, true_start.y) - centre) < 0) n = -n;
