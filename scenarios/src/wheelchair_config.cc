@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "control/planar_controller.h"
@@ -42,7 +43,11 @@ void Validated(Fields& f, const std::string& section, Fn&& validate) {
   try {
     validate();
   } catch (const control::ControllerConfigError& e) {
-    f.Fail(section + "." + e.field, e.what());
+    // The library names its members; the file spells the angles in degrees.
+    static const std::map<std::string, std::string> kFileKey = {{"heading_tolerance_rad", "heading_tolerance_deg"},
+                                                                {"search_rotate_radps", "search_rotate_deg_s"}};
+    const auto it = kFileKey.find(e.field);
+    f.Fail(section + "." + (it == kFileKey.end() ? e.field : it->second), e.what());
   } catch (const std::invalid_argument& e) {
     f.Fail(section, e.what());
   }

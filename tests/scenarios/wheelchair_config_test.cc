@@ -147,6 +147,10 @@ TEST_F(WheelchairConfigTest, MistakesNameTheField) {
   ExpectError(Replace(Replace(y, "drive:\n  speed_mps: 0.4\n  path:\n    - {goto: [0, 0]}\n    - {turn_to_deg: 90}\n    - {wait_s: 1}\n",
                               "approach: {target: door_2, stop_distance_m: -1}\n"), "", ""),
               "approach.stop_distance_m");
+  // An angle is reported under the key the file uses (degrees), not the library's member name.
+  ExpectError(Replace(y, "drive:\n  speed_mps: 0.4\n  path:\n    - {goto: [0, 0]}\n    - {turn_to_deg: 90}\n    - {wait_s: 1}\n",
+                      "approach: {target: door_2, heading_tolerance_deg: 400}\n"),
+              "approach.heading_tolerance_deg");
 }
 
 }  // namespace
