@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 # Frame pipeline at the reference's two input sizes and the real-time factor of furniture/two_chairs_swap,
 # printed beside the reference's execution-speed table (Table IV).
 add_executable(pipeline_bench pipeline_bench.cc)
-target_link_libraries(pipeline_bench PRIVATE testbed::scenarios testbed_warnings)
+target_link_libraries(pipeline_bench PRIVATE testbed::furniture testbed_warnings)
 target_compile_definitions(pipeline_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Micro-benchmarks of the deployable perception stages (Google Benchmark).
@@ -13,10 +13,10 @@ target_link_libraries(perception_micro_bench PRIVATE testbed::perception benchma
 
 # Dataset pipeline time per sample beside the reference's Table 9 (paper 003).
 add_executable(dataset_bench dataset_bench.cc)
-target_link_libraries(dataset_bench PRIVATE testbed::scenarios testbed_warnings)
+target_link_libraries(dataset_bench PRIVATE testbed::dataset_cell testbed_warnings)
 target_compile_definitions(dataset_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # Wheelchair pipeline: per-frame time of each stage and the real-time factor of wheelchair/corridor_map.
 add_executable(wheelchair_bench wheelchair_bench.cc)
-target_link_libraries(wheelchair_bench PRIVATE testbed::scenarios testbed_warnings)
+target_link_libraries(wheelchair_bench PRIVATE testbed::wheelchair testbed_warnings)
 target_compile_definitions(wheelchair_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

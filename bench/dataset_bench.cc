@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <string>
 
-#include "scenarios/dataset_config.h"
-#include "scenarios/dataset_runner.h"
+#include "scenarios/dataset_cell/config.h"
+#include "scenarios/dataset_cell/runner.h"
 
 int main(int argc, char** argv) {
   int parts = 2;
   std::string gl_name = "osmesa";
-  std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/dataset/reference_cell.yaml";
+  std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/dataset_cell/reference_cell.yaml";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--parts")) parts = std::atoi(argv[i + 1]);
     if (!std::strcmp(argv[i], "--gl")) gl_name = argv[i + 1];

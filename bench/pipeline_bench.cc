@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "scenarios/runner.h"
-#include "scenarios/scenario_config.h"
+#include "scenarios/furniture/runner.h"
+#include "scenarios/furniture/config.h"
 
 namespace {
 
@@ -19,12 +19,12 @@ struct Row {
   double rtf = 0.0, sim_s = 0.0, wall_s = 0.0;
 };
 
-Row Measure(scenarios::ScenarioConfig c, sim::GlContext& gl, int width, int height, double seconds) {
+Row Measure(scenarios::FurnitureScenarioConfig c, sim::GlContext& gl, int width, int height, double seconds) {
   c.camera.width = width;
   c.camera.height = height;
   c.duration_s = seconds;
-  scenarios::ScenarioRunner runner(c, gl);
-  const scenarios::RunRecord r = runner.RunSeed(1);
+  scenarios::FurnitureRunner runner(c, gl);
+  const scenarios::FurnitureRun r = runner.RunSeed(1);
   Row row;
   row.size = std::to_string(width) + " x " + std::to_string(height);
   for (const auto& t : r.timings) {
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--gl")) gl_name = argv[i + 1];
   }
   const std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/furniture/two_chairs_swap.yaml";
-  const scenarios::ScenarioConfig config = scenarios::LoadScenario(file);
+  const scenarios::FurnitureScenarioConfig config = scenarios::LoadFurnitureScenario(file);
   sim::GlContext gl(sim::ParseGlBackend(gl_name), 1280, 1024);
 
   std::printf("furniture/two_chairs_swap, seed 1, %.0f s simulated per size, GL backend %s\n\n", seconds,

@@ -9,8 +9,8 @@
 #include <map>
 #include <string>
 
-#include "scenarios/wheelchair_config.h"
-#include "scenarios/wheelchair_runner.h"
+#include "scenarios/wheelchair/config.h"
+#include "scenarios/wheelchair/runner.h"
 
 int main(int argc, char** argv) {
   std::string gl_name = "osmesa";

@@ -9,6 +9,14 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET_FLOAT64 REQUIRED IMPORTED_TARGET GLOBAL bullet-float64)
 
+# The plain message types control/ hands out (wheel speed commands, wheel layouts, joint moves): what a motor
+# driver or joint controller takes, and what the simulator's actuators execute. Types only, in their own include
+# folder, so sim/ executes commands without seeing (or linking) the controllers and kinematics that make them.
+add_library(testbed_control_messages INTERFACE)
+add_library(testbed::control_messages ALIAS testbed_control_messages)
+target_include_directories(testbed_control_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/messages)
+target_link_libraries(testbed_control_messages INTERFACE Eigen3::Eigen)
+
 add_library(testbed_control
   src/planar_controller.cc
   src/translate_then_rotate.cc
@@ -23,9 +31,10 @@ add_library(testbed_control
   src/viewpoint_acquisition_planner.cc
   src/differential_drive_kinematics.cc
   src/door_approach_controller.cc
+  src/door_target_selector.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_control
-  PUBLIC Eigen3::Eigen testbed::common
+  PUBLIC testbed::control_messages Eigen3::Eigen testbed::common
   PRIVATE PkgConfig::BULLET_FLOAT64 testbed_warnings)

@@ -9,6 +9,14 @@ set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
 find_package(PCL 1.10 REQUIRED QUIET COMPONENTS common io filters)
 find_package(Ceres REQUIRED)
 
+# The plain message types perception/ takes in (camera calibration, RGB-D frames, keypoint and box detections):
+# what a camera driver or a detector hands over, and what the simulator produces. Types only, in their own
+# include folder, so sim/ can produce them without seeing (or linking) any algorithm.
+add_library(testbed_perception_messages INTERFACE)
+add_library(testbed::perception_messages ALIAS testbed_perception_messages)
+target_include_directories(testbed_perception_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/messages)
+target_link_libraries(testbed_perception_messages INTERFACE Eigen3::Eigen opencv_core)
+
 add_library(testbed_perception
   src/depth_lifting.cc
   src/robust_keypoint_registration.cc
@@ -19,11 +27,13 @@ add_library(testbed_perception
   src/three_view_refinement.cc
   src/object_point_cloud_fusion.cc
   src/dataset_annotator.cc
-  src/box_detection.cc
+  src/box_iou.cc
   src/box_depth.cc
   src/hungarian_assignment.cc
   src/sort_tracker.cc
   src/semantic_map.cc
+  src/track_binding.cc
+  src/box_placement.cc
 )
 add_library(testbed::perception ALIAS testbed_perception)
 target_include_directories(testbed_perception
@@ -31,5 +41,5 @@ target_include_directories(testbed_perception
 target_include_directories(testbed_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(testbed_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(testbed_perception
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc testbed::common
+  PUBLIC testbed::perception_messages Eigen3::Eigen opencv_core opencv_imgproc testbed::common
   PRIVATE testbed_warnings ${PCL_LIBRARIES} Ceres::ceres)

@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-exec "${BUILD_DIR:-build}/scenarios/testbed" suite scenarios --out out/suite "$@"
+exec "${BUILD_DIR:-build}/testbed" suite scenarios --out out/suite "$@"

@@ -1,4 +1,6 @@
-# sim/: the only module that knows MuJoCo, OSMesa/EGL and ground truth.
+# sim/: the only module that knows MuJoCo, OSMesa/EGL and ground truth. It produces and consumes the plain
+# message types of perception/ and control/ (their messages/ folders), never their algorithms: a kinematics or
+# detection bug in the deployable code must not cancel itself in closed loop.
 # Debian's mujocoConfig.cmake points at a qhull include folder that no package installs, so the
 # library is imported by hand.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
@@ -21,11 +23,13 @@ add_library(testbed_sim STATIC
   src/instance_geometry.cc
   src/simulated_box_detector.cc
   src/simulated_tracking_odometry.cc
+  src/simulated_differential_drive.cc
+  src/scene_top_view.cc
 )
 add_library(testbed::sim ALIAS testbed_sim)
 target_include_directories(testbed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_sim
-  PUBLIC testbed_mujoco testbed::perception testbed::control testbed::common opencv_core
+  PUBLIC testbed_mujoco testbed::perception_messages testbed::control_messages testbed::common opencv_core
   PRIVATE PkgConfig::OSMESA PkgConfig::TINYXML2 opencv_imgproc testbed_warnings)
 if(TESTBED_WITH_EGL)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

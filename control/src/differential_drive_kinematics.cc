@@ -88,4 +88,12 @@ void DifferentialDriveOdometry::Integrate(const WheelSpeeds& measured, double dt
   distance_m_ += std::abs(ds);
 }
 
+void DifferentialDriveRateLimiter::Step(double v_target, double w_target, double dt) {
+  const auto& g = geometry_;
+  v_target = std::clamp(v_target, -g.max_linear_mps, g.max_linear_mps);
+  w_target = std::clamp(w_target, -g.max_angular_radps, g.max_angular_radps);
+  v_ += std::clamp(v_target - v_, -g.max_linear_accel_mps2 * dt, g.max_linear_accel_mps2 * dt);
+  omega_ += std::clamp(w_target - omega_, -g.max_angular_accel_radps2 * dt, g.max_angular_accel_radps2 * dt);
+}
+
 }  // namespace control

@@ -72,31 +72,6 @@ void MotionLimits::Validate() const {
   }
 }
 
-double JointMove::PathParameter(double t) const {
-  if (duration_s <= 0.0 || t >= duration_s) return 1.0;
-  if (t <= 0.0) return 0.0;
-  const double t_ramp = cruise_rate / accel;
-  if (t < t_ramp) return 0.5 * accel * t * t;
-  if (t <= duration_s - t_ramp) return 0.5 * accel * t_ramp * t_ramp + cruise_rate * (t - t_ramp);
-  const double left = duration_s - t;
-  return 1.0 - 0.5 * accel * left * left;
-}
-
-double JointMove::PathRate(double t) const {
-  if (duration_s <= 0.0 || t <= 0.0 || t >= duration_s) return 0.0;
-  const double t_ramp = cruise_rate / accel;
-  if (t < t_ramp) return accel * t;
-  if (t <= duration_s - t_ramp) return cruise_rate;
-  return accel * (duration_s - t);
-}
-
-JointVector JointMove::Position(double t) const {
-  if (t >= duration_s) return q1;
-  return q0 + PathParameter(t) * (q1 - q0);
-}
-
-JointVector JointMove::Velocity(double t) const { return PathRate(t) * (q1 - q0); }
-
 JointMove PlanJointMove(const Ur5Kinematics& kin, const JointVector& q0, const JointVector& q1,
                         const MotionLimits& limits) {
   limits.Validate();

@@ -3,6 +3,7 @@
 # Omnibot-carried chair is driven, translate-then-rotate at 15 Hz on the visual estimate, to a goal drawn per
 # seed anywhere between about 3 m and 7 m from the camera (the far end of the room). Success and steady-state
 # error are reported overall and for near (< 4.5 m) and far (>= 5.5 m) goals.
+kind: furniture
 name: furniture/goal_distance_sweep
 description: One chair to goals 3-7 m from the camera; success and steady-state error versus distance.
 scene: ../../scenes/living_room.xml

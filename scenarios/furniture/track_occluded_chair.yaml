@@ -4,6 +4,7 @@
 # front of the camera on its line of sight, hiding the chair completely for up to about 3 s (the full-occlusion
 # duration the reference says a single camera tolerates, Sec. VI), and passes the sofa and a table that hide
 # its legs (partial occlusion). Only X, Y and yaw are scored, as in the reference.
+kind: furniture
 name: furniture/track_occluded_chair
 description: One Omnibot-carried chair on a 70 s scripted path, partly and for up to 3 s fully occluded.
 scene: ../../scenes/living_room.xml

@@ -2,6 +2,7 @@
 # camera's view with goals at the opposite ends; they pass each other across the line of sight while two static
 # chairs stand on it, so that at one moment four chairs stand in a line in the view (heavy mutual occlusion).
 # Starts and the static arrangement vary per seed. Translate-then-rotate control at 15 Hz on the tracked estimate.
+kind: furniture
 name: furniture/two_chairs_swap
 description: Two Omnibot-carried chairs swap sides of the view, passing four-in-a-line, 10 seeds.
 scene: ../../scenes/living_room.xml

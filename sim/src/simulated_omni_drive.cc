@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/QR>
+
 namespace sim {
 
 control::OmniBaseGeometry OmniGeometryFromModel(const World& world, const std::string& robot,
@@ -30,12 +32,24 @@ control::OmniBaseGeometry OmniGeometryFromModel(const World& world, const std::s
 SimulatedOmniDrive::SimulatedOmniDrive(const World& world, const std::string& robot, OmniMotorConfig config)
     : handles_(world.Robot(robot)),
       config_(config),
-      kinematics_(OmniGeometryFromModel(world, robot, config.max_wheel_speed_radps)) {
+      geometry_(OmniGeometryFromModel(world, robot, config.max_wheel_speed_radps)) {
+  // Wheel i at p_i rolling along d_i: the contact point's velocity v + wz (-y_i, x_i) has the component
+  // r * omega_i along d_i.
+  Eigen::MatrixX3d rolling(static_cast<Eigen::Index>(geometry_.wheels.size()), 3);
+  for (size_t i = 0; i < geometry_.wheels.size(); ++i) {
+    const auto& w = geometry_.wheels[i];
+    const double c = std::cos(w.drive_angle_rad), s = std::sin(w.drive_angle_rad);
+    rolling.row(static_cast<Eigen::Index>(i)) << c, s, w.x_m * s - w.y_m * c;
+  }
+  rolling_.compute(rolling);
+  if (rolling_.rank() < 3) {
+    throw SceneError(robot, "wheel_i sites", "the wheel layout cannot produce every twist (degenerate drive directions)");
+  }
   Reset();
 }
 
 void SimulatedOmniDrive::Reset() {
-  command_.assign(kinematics_.geometry().wheels.size(), 0.0);
+  command_.assign(geometry_.wheels.size(), 0.0);
   actual_ = command_;
 }
 
@@ -49,7 +63,11 @@ void SimulatedOmniDrive::CommandWheelSpeeds(const std::vector<double>& w) {
 void SimulatedOmniDrive::Apply(World& world, double dt) {
   const double alpha = 1.0 - std::exp(-dt / config_.time_constant_s);
   for (size_t i = 0; i < actual_.size(); ++i) actual_[i] += alpha * (command_[i] - actual_[i]);
-  const common::BodyTwist t = kinematics_.Twist(actual_);
+  // The twist the wheels' rolling imposes (least squares when more than three wheels disagree).
+  Eigen::VectorXd rim(static_cast<Eigen::Index>(actual_.size()));
+  for (size_t i = 0; i < actual_.size(); ++i) rim(static_cast<Eigen::Index>(i)) = geometry_.wheel_radius_m * actual_[i];
+  const Eigen::Vector3d twist = rolling_.solve(rim);
+  const common::BodyTwist t{twist(0), twist(1), twist(2)};
   mjData* d = world.data();
   const double yaw = d->qpos[handles_.qpos_adr[2]];
   const double c = std::cos(yaw), s = std::sin(yaw);

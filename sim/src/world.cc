@@ -1,5 +1,7 @@
 #include "sim/world.h"
 
+#include <algorithm>
+
 #include <array>
 #include <cstring>
 
@@ -148,6 +150,37 @@ int World::CameraId(const std::string& name) const {
   if (id < 0) throw SceneError(label_, "camera", "no camera named '" + name + "'");
   return id;
 }
+
+int World::FindCamera(const std::string& name) const { return mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str()); }
+int World::FindSite(const std::string& name) const { return mj_name2id(model_.get(), mjOBJ_SITE, name.c_str()); }
+int World::FindJoint(const std::string& name) const { return mj_name2id(model_.get(), mjOBJ_JOINT, name.c_str()); }
+int World::FindActuator(const std::string& name) const {
+  return mj_name2id(model_.get(), mjOBJ_ACTUATOR, name.c_str());
+}
+
+Eigen::Isometry3d World::SitePose(int site) const {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = data_->site_xmat[9 * site + 3 * r + c];
+    X.translation()[r] = data_->site_xpos[3 * site + r];
+  }
+  return X;
+}
+
+Eigen::Vector3d World::CameraPosition(int camera) const {
+  const mjtNum* p = data_->cam_xpos + 3 * camera;
+  return {p[0], p[1], p[2]};
+}
+
+double World::DeepestPenetration() const {
+  double deepest = 0.0;
+  for (int i = 0; i < data_->ncon; ++i) deepest = std::min(deepest, static_cast<double>(data_->contact[i].dist));
+  return deepest;
+}
+
+double World::JointAngle(int joint) const { return data_->qpos[model_->jnt_qposadr[joint]]; }
+
+void World::SetControl(int actuator, double value) { data_->ctrl[actuator] = value; }
 
 std::vector<int> World::GeomsOf(const std::string& instance) const {
   const int body = BodyId(instance);

@@ -1,3 +1,4 @@
+#include "perception/box_iou.h"
 #include "perception/box_depth.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+#include "perception/box_iou.h"
 #include "perception/sort_tracker.h"
 
 #include <gtest/gtest.h>

@@ -1,15 +1,37 @@
-include(${CMAKE_CURRENT_SOURCE_DIR}/ReportWriterTests.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/ScenarioTests.cmake)
+# Tests of scenarios/: the core (on a fake system, no simulator), each system's config, runner, scoring and report
+# page, the CLI's handling of bad input, and the shipped scenarios as regression tests. Test names start with
+# "scenarios.<core|system>." so that `ctest -R scenarios.wheelchair` selects one system.
+
+# testbed_scenario_test(NAME SOURCE LIBRARIES...): one gtest executable, discovered under scenarios.<folder>.
+function(testbed_scenario_test folder name)
+  add_executable(scenarios_${folder}_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${name}.cc)
+  target_include_directories(scenarios_${folder}_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(scenarios_${folder}_${name} PRIVATE ${ARGN} GTest::gtest_main testbed_warnings)
+  target_compile_definitions(scenarios_${folder}_${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(scenarios_${folder}_${name} TEST_PREFIX "scenarios.${folder}.")
+endfunction()
+
+testbed_scenario_test(core scenario_core_test testbed::scenario_core)
+testbed_scenario_test(core result_files_test testbed::scenario_core testbed::reporting)
+
+foreach(name config_test scoring_test runner_test report_page_test)
+  testbed_scenario_test(furniture ${name} testbed::furniture)
+endforeach()
+# Writes a report.html from synthetic runs, to look at the page without running a scenario.
+add_executable(furniture_report_demo ${CMAKE_CURRENT_SOURCE_DIR}/furniture/report_demo.cc)
+target_link_libraries(furniture_report_demo PRIVATE testbed::furniture testbed_warnings)
+
+foreach(name config_test scoring_test report_page_test)
+  testbed_scenario_test(wheelchair ${name} testbed::wheelchair)
+endforeach()
+
+foreach(name config_test export_test label_accuracy_page_test)
+  testbed_scenario_test(dataset_cell ${name} testbed::dataset_cell opencv_imgproc opencv_imgcodecs)
+endforeach()
+
+# Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
+add_test(NAME scenarios.cli_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/RegressionScenarios.cmake)
-include(${CMAKE_CURRENT_SOURCE_DIR}/WheelchairScoringTests.cmake)
-
-# BOP / COCO / YOLO exporters on synthetic images, read back as their consumers would.
-add_executable(dataset_export_test ${CMAKE_CURRENT_LIST_DIR}/dataset_export_test.cc)
-target_link_libraries(dataset_export_test
-  PRIVATE testbed::dataset_export GTest::gtest_main opencv_imgproc opencv_imgcodecs testbed_warnings)
-gtest_discover_tests(dataset_export_test TEST_PREFIX "scenarios.")
-
-# The label accuracy page of dataset scenarios, from a synthetic label_accuracy.json.
-add_executable(label_accuracy_report_test ${CMAKE_CURRENT_LIST_DIR}/label_accuracy_report_test.cc)
-target_link_libraries(label_accuracy_report_test PRIVATE testbed::label_report GTest::gtest_main testbed_warnings)
-gtest_discover_tests(label_accuracy_report_test TEST_PREFIX "report_writer.")

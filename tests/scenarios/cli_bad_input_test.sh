@@ -22,6 +22,7 @@ fail() {
 # A valid scenario; each case below breaks one thing. $1: scene file.
 valid_scenario() {
   cat <<EOF
+kind: furniture
 name: test/cli_bad_input
 scene: $1
 models_dir: $repo/models
@@ -122,14 +123,24 @@ expect_bad_input camera_too_large "$big_camera" "camera." run "$big_camera"
 # Bad command line arguments (the scenario itself is valid).
 expect_bad_input negative_seeds "" "--seeds" run "$valid" --seeds -1
 expect_bad_input unknown_flag "" "--bogus" run "$valid" --bogus
+expect_bad_input malformed_seed "$valid" "--seed" run "$valid" --seed 2-x
+expect_bad_input seed_and_seeds "" "--seed" run "$valid" --seed 2 --seeds 3
+
+# The kind: missing, or one no system registered.
+no_kind="$scratch/no_kind.yaml"
+valid_scenario "$scene" | sed '/^kind: furniture$/d' >"$no_kind"
+expect_bad_input missing_kind "$no_kind" "kind" run "$no_kind"
+bad_kind="$scratch/unknown_kind.yaml"
+valid_scenario "$scene" | sed 's/^kind: furniture$/kind: furnitur/' >"$bad_kind"
+expect_bad_input unknown_kind "$bad_kind" "kind" run "$bad_kind"
 
 # A scenario file that does not exist.
 expect_bad_input missing_scenario "$scratch/no_such.yaml" "file" run "$scratch/no_such.yaml"
 
-# Dataset scenarios (kind: dataset, `testbed dataset`): a valid one, then one broken thing each.
+# Dataset scenarios (kind: dataset_cell): a valid one, then one broken thing each.
 valid_dataset() {
   cat <<EOF
-kind: dataset
+kind: dataset_cell
 name: test/cli_bad_dataset
 scene: $repo/scenes/dataset_cell.xml
 object_pose: {position_mm: [0, -700, 0], euler_xyz_deg: [90, 0, 180]}
@@ -141,20 +152,23 @@ EOF
 }
 bad_ds="$scratch/dataset_unknown_key.yaml"
 valid_dataset | sed 's/azimuth_step_deg: 90/azimuth_stepp_deg: 90/' >"$bad_ds"
-expect_bad_input dataset_unknown_key "$bad_ds" "viewpoints.azimuth_stepp_deg" dataset "$bad_ds"
+expect_bad_input dataset_unknown_key "$bad_ds" "viewpoints.azimuth_stepp_deg" run "$bad_ds"
 bad_ds="$scratch/dataset_bad_metric.yaml"
 valid_dataset | sed 's/metric: mask_iou_mean/metric: mask_iou_maen/' >"$bad_ds"
-expect_bad_input dataset_unknown_metric "$bad_ds" "criteria" dataset "$bad_ds"
+expect_bad_input dataset_unknown_metric "$bad_ds" "criteria[0].metric" run "$bad_ds"
 # A viewpoint set the arm cannot reach (radius 1.2 m around a part 0.7 m away).
 bad_ds="$scratch/dataset_unreachable.yaml"
 valid_dataset | sed 's/radius_mm: 300/radius_mm: 1200/' >"$bad_ds"
-expect_bad_input dataset_unreachable "$bad_ds" "viewpoints" dataset "$bad_ds"
+expect_bad_input dataset_unreachable "$bad_ds" "viewpoints" run "$bad_ds"
 # A camera so close that the part leaves the image (radius 40 mm for a 46 mm part).
 bad_ds="$scratch/dataset_part_out_of_view.yaml"
 valid_dataset | sed 's/radius_mm: 300/radius_mm: 40/' >"$bad_ds"
 expect_bad_input dataset_part_out_of_view "$bad_ds" "viewpoints" dataset "$bad_ds"
-# A dataset file given to `testbed run`, and a run file given to `testbed dataset`.
-expect_bad_input dataset_via_run "$scratch/dataset_unknown_key.yaml" "kind" run "$scratch/dataset_unknown_key.yaml"
+# A case the scenario does not have (one case: seed 2 does not exist), and a furniture file given to the
+# `testbed dataset` alias.
+good_ds="$scratch/dataset_valid.yaml"
+valid_dataset >"$good_ds"
+expect_bad_input dataset_no_such_case "$good_ds" "--seed" run "$good_ds" --seed 2
 expect_bad_input run_via_dataset "$valid" "kind" dataset "$valid"
 
 # Wheelchair scenarios (kind: wheelchair, `testbed run`): a valid one, then one broken thing each. The target and the

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/box_iou.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/world.h"
 

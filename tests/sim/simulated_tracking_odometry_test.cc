@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "control/differential_drive_kinematics.h"
+
 namespace sim {
 namespace {
 

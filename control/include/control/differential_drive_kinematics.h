@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "common/planar_pose.h"
+#include "control/wheel_commands.h"
 
 namespace control {
 
@@ -22,11 +23,6 @@ struct DifferentialDriveGeometry {
   void Validate() const;
 };
 
-struct WheelSpeeds {
-  double left_radps = 0.0;  // positive = the wheel rolls the chair forward
-  double right_radps = 0.0;
-};
-
 // Wheel speeds for a body twist (v forward, omega counter-clockwise). When a wheel would exceed
 // max_wheel_speed_radps, both are scaled by one factor, so the chair follows the commanded curvature omega / v
 // (the same path), only slower. The body limits max_linear_mps / max_angular_radps are the controller's to respect.
@@ -36,6 +32,21 @@ WheelSpeeds DifferentialDriveInverse(const DifferentialDriveGeometry& geometry, 
 // (v_mps, omega_radps) of the chair for the given wheel speeds. Throws as DifferentialDriveInverse.
 std::pair<double, double> DifferentialDriveForward(const DifferentialDriveGeometry& geometry,
                                                    const WheelSpeeds& wheels);
+
+// The joystick module's acceleration limiting: (v, omega) moves toward the target by at most the geometry's
+// accelerations per step, within its speed limits, so a seated user is never jolted.
+class DifferentialDriveRateLimiter {
+ public:
+  explicit DifferentialDriveRateLimiter(const DifferentialDriveGeometry& geometry = {}) : geometry_(geometry) {}
+  void Step(double v_target_mps, double omega_target_radps, double dt);
+  void Reset() { v_ = omega_ = 0.0; }
+  double v_mps() const { return v_; }
+  double omega_radps() const { return omega_; }
+
+ private:
+  DifferentialDriveGeometry geometry_;
+  double v_ = 0.0, omega_ = 0.0;
+};
 
 // Wheel-encoder odometry on the robot side: integrates measured wheel speeds into a pose in the odometry frame
 // (the frame the chair started in, unless Reset). Each step is integrated as the exact circular arc that constant

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "common/planar_pose.h"
+#include "control/joint_trajectory.h"
 #include "control/ur5_kinematics.h"
 
 namespace control {
@@ -19,20 +20,6 @@ struct MotionLimits {
   JointVector joint_accel_radps2 = JointVector::Constant(1.4);         // UR movej default
   // Throws std::invalid_argument naming the field for a limit that is not positive and finite.
   void Validate() const;
-};
-
-// q(s) = q0 + s (q1 - q0), s in [0, 1], with a trapezoidal s(t) (triangular when cruise speed is never reached):
-// accelerate at `accel`, cruise at `cruise_rate`, decelerate at `accel`; at rest at both ends.
-struct JointMove {
-  JointVector q0 = JointVector::Zero();
-  JointVector q1 = JointVector::Zero();
-  double duration_s = 0.0;
-  double cruise_rate = 0.0;  // peak ds/dt, 1/s
-  double accel = 0.0;        // |d2s/dt2| while accelerating or decelerating, 1/s^2
-  double PathParameter(double t) const;  // s(t), clamped to [0, 1] outside [0, duration_s]
-  double PathRate(double t) const;       // ds/dt
-  JointVector Position(double t) const;  // q0 before t = 0, exactly q1 from t = duration_s on
-  JointVector Velocity(double t) const;
 };
 
 // Fastest such move within every limit. ds/dt and d2s/dt2 are capped by each joint (limit / |dq_j|) and by the

@@ -8,20 +8,9 @@
 #include <Eigen/Core>
 
 #include "common/planar_pose.h"
+#include "control/wheel_commands.h"
 
 namespace control {
-
-struct OmniWheel {
-  double x_m = 0.0;  // contact point in the body frame
-  double y_m = 0.0;
-  double drive_angle_rad = 0.0;  // direction of the wheel's rolling push, from body x
-};
-
-struct OmniBaseGeometry {
-  double wheel_radius_m = 0.0;
-  std::vector<OmniWheel> wheels;
-  double max_wheel_speed_radps = 0.0;
-};
 
 // Wheel i at angle a_i = first + 2*pi*i/n on a circle of radius base_radius_m, driving tangentially (a_i + pi/2),
 // so a positive yaw rate turns every wheel forward at the same speed.

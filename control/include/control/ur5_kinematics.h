@@ -11,10 +11,9 @@
 #include <Eigen/Geometry>
 
 #include "common/planar_pose.h"
+#include "control/joint_trajectory.h"
 
 namespace control {
-
-using JointVector = Eigen::Matrix<double, 6, 1>;
 
 // Standard DH: A_i = Rz(q_i) Tz(d_i) Tx(a_i) Rx(alpha_i); X_base_tool0 = A_1 ... A_6.
 struct DhParameters {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "perception/types.h"
+#include "sim/world.h"
 
 namespace sim {
 
@@ -44,6 +45,8 @@ struct RenderedImages {
 class OffscreenRenderer {
  public:
   OffscreenRenderer(GlContext& gl, const mjModel* model, int width, int height);
+  OffscreenRenderer(GlContext& gl, const World& world, int width, int height)
+      : OffscreenRenderer(gl, world.model(), width, height) {}
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -55,6 +58,12 @@ class OffscreenRenderer {
   // silhouette of an object, as BOP's mask/ needs.
   void RenderSegmentation(const mjData* data, int camera_id, RenderedImages* out,
                           const std::vector<bool>* only_geoms = nullptr);
+  // The same, of the world at its current state.
+  void RenderRgbd(const World& world, int camera_id, RenderedImages* out) { RenderRgbd(world.data(), camera_id, out); }
+  void RenderSegmentation(const World& world, int camera_id, RenderedImages* out,
+                          const std::vector<bool>* only_geoms = nullptr) {
+    RenderSegmentation(world.data(), camera_id, out, only_geoms);
+  }
   // Scales the ambient, diffuse and specular light of every light (headlight included) and the emission
   // of every material in the colour pass: 1 renders the model as written; below 1 dims the scene, e.g. a
   // cell whose white fabric drops under a chroma key's threshold.
@@ -83,5 +92,9 @@ class OffscreenRenderer {
 // converted to the optical frame (z forward, y down).
 perception::CameraCalibration CameraCalibrationOf(const mjModel* model, const mjData* data, int camera_id,
                                                   int width, int height);
+// The same for a camera of the world at its current state.
+inline perception::CameraCalibration CameraCalibrationOf(const World& world, int camera_id, int width, int height) {
+  return CameraCalibrationOf(world.model(), world.data(), camera_id, width, height);
+}
 
 }  // namespace sim

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "control/joint_move.h"
+#include "control/joint_trajectory.h"
 #include "sim/world.h"
 
 namespace sim {

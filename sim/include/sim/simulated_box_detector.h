@@ -57,6 +57,7 @@
 
 #include "perception/box_detection.h"
 #include "perception/types.h"
+#include "sim/world.h"
 
 namespace sim {
 
@@ -118,6 +119,9 @@ struct ObjectTable {
   // otherwise silently detect nothing).
   static ObjectTable FromGeomNamePrefixes(const mjModel* model,
                                           const std::map<std::string, std::string>& prefix_to_class);
+  static ObjectTable FromGeomNamePrefixes(const World& world, const std::map<std::string, std::string>& prefix_to_class) {
+    return FromGeomNamePrefixes(world.model(), prefix_to_class);
+  }
 };
 
 // Ground truth of one candidate instance, for scoring only (never given to perception).
@@ -185,6 +189,11 @@ class SimulatedBoxDetector {
                                                const mjModel* model, const mjData* data,
                                                const perception::CameraCalibration& calibration, uint64_t frame_index,
                                                BoxDetectorGroundTruth* truth = nullptr) const;
+  std::vector<perception::BoxDetection> Detect(const cv::Mat& segmentation, const cv::Mat& depth, const World& world,
+                                               const perception::CameraCalibration& calibration, uint64_t frame_index,
+                                               BoxDetectorGroundTruth* truth = nullptr) const {
+    return Detect(segmentation, depth, world.model(), world.data(), calibration, frame_index, truth);
+  }
 
   const ObjectTable& objects() const { return objects_; }
   const SimulatedBoxDetectorConfig& config() const { return config_; }

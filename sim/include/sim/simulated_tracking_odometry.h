@@ -9,7 +9,7 @@
 #include <random>
 
 #include "common/planar_pose.h"
-#include "control/differential_drive_kinematics.h"
+#include "control/wheel_commands.h"
 
 namespace sim {
 

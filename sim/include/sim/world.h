@@ -95,6 +95,23 @@ class World {
   ArmHandles Arm(const std::string& name) const;
 
   int CameraId(const std::string& name) const;  // throws SceneError when absent
+  // Ids by name, -1 when absent: for callers that report a missing name as their own user's field.
+  int FindCamera(const std::string& name) const;
+  int FindSite(const std::string& name) const;
+  int FindJoint(const std::string& name) const;
+  int FindActuator(const std::string& name) const;
+  Eigen::Isometry3d SitePose(int site) const;
+  Eigen::Vector3d CameraPosition(int camera) const;
+  // The scene's offscreen framebuffer (<visual><global offwidth/offheight>): the largest image it renders.
+  int offscreen_width() const { return model_->vis.global.offwidth; }
+  int offscreen_height() const { return model_->vis.global.offheight; }
+  // The most negative contact distance after Forward() (0 without contacts): how deep two bodies interpenetrate.
+  double DeepestPenetration() const;
+  // The angle of a hinge joint (its qpos), e.g. a wheel's.
+  double JointAngle(int joint) const;
+  // Sets an actuator's control input, e.g. a velocity servo's target.
+  void SetControl(int actuator, double value);
+  const std::string& label() const { return label_; }
   // Geoms belonging to an instance (its bodies and the bodies under them).
   std::vector<int> GeomsOf(const std::string& instance) const;
 

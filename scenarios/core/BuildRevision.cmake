@@ -1,0 +1,26 @@
+# Writes OUTPUT from INPUT with the source tree's git revision ("<hash>", "<hash>-dirty" when tracked files
+# differ from it, "unknown" outside a git checkout). Run at every build (scenarios/core/CMakeLists.txt), and
+# rewrites OUTPUT only when the revision changed, so an unchanged tree rebuilds nothing.
+execute_process(COMMAND git -C "${SOURCE_DIR}" rev-parse HEAD OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE rc ERROR_QUIET)
+if(NOT rc EQUAL 0 OR rev STREQUAL "")
+  set(TESTBED_REVISION "unknown")
+else()
+  execute_process(COMMAND git -C "${SOURCE_DIR}" diff --quiet HEAD -- RESULT_VARIABLE dirty ERROR_QUIET)
+  if(dirty EQUAL 0)
+    set(TESTBED_REVISION "${rev}")
+  else()
+    set(TESTBED_REVISION "${rev}-dirty")
+  endif()
+endif()
+configure_file("${INPUT}" "${OUTPUT}.new" @ONLY)
+file(READ "${OUTPUT}.new" new_text)
+set(old_text "")
+if(EXISTS "${OUTPUT}")
+  file(READ "${OUTPUT}" old_text)
+endif()
+if(NOT new_text STREQUAL old_text)
+  file(RENAME "${OUTPUT}.new" "${OUTPUT}")
+else()
+  file(REMOVE "${OUTPUT}.new")
+endif()

@@ -1,0 +1,106 @@
+// The interface between the fixed scenario core and a system (furniture, wheelchair, dataset cell, ...). The
+// core owns the seed loop, output staging, pooling by the metric catalogue, criteria, summary.json, runs.jsonl
+// and junit.xml (scenarios/core/scenario_runner.h); a system implements a few hooks, in the shape of
+// robosuite's base environment (_load_model, _reset_internal, _check_success around one step() template) and
+// CARLA scenario_runner's ScenarioManager (load, execute, analyze) that no scenario modifies:
+//   ScenarioSystem::Load        read and validate a scenario file of its kind            (bad input: ScenarioError)
+//   Scenario::metrics           its metric catalogue (units, descriptions, pooling)
+//   Scenario::Prepare           compile the scene, plan, check what only the scene can tell (nothing written)
+//   Scenario::RunSeed           one seed, start to end, independent of every other seed
+//   Scenario::PoolSeeds         the metrics that pool from raw records rather than per-seed numbers
+//   Scenario::WriteReport       its report page(s) into the staged output folder
+// Seeds depend on nothing but their number (scenarios/core/stream_seed.h), so the core can run any subset, in
+// any order, and later in other processes.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/core/criteria.h"
+#include "scenarios/core/metric_catalogue.h"
+#include "scenarios/core/output_dir.h"
+#include "scenarios/core/run_record.h"
+
+namespace sim {
+class GlContext;
+}
+
+namespace scenarios {
+
+// What the process gives every scenario.
+struct RunContext {
+  sim::GlContext* gl = nullptr;  // one GL context per process (sim/offscreen_renderer.h)
+  bool ci = false;               // the CI form: fewer seeds or parts, the same criteria
+};
+
+// What one seed gets.
+struct SeedContext {
+  int seed = 1;
+  std::filesystem::path staging;  // DIR.partial; per-seed files go under it with the seed in their names
+  int save_frames_every = 0;      // > 0: write every k-th camera frame to staging/frames/ (first seed of a run)
+};
+
+// What one seed produced. Systems derive from it to keep what their pooling and report need; the core only
+// reads `record`. A seed that threw reaches the hooks as a plain SeedResult with record.completed = false.
+class SeedResult {
+ public:
+  SeedResult() = default;
+  SeedResult(const SeedResult&) = default;
+  SeedResult(SeedResult&&) = default;
+  SeedResult& operator=(const SeedResult&) = default;
+  SeedResult& operator=(SeedResult&&) = default;
+  virtual ~SeedResult() = default;
+  RunRecord record;
+};
+
+// The parts of a loaded scenario file the core reads.
+struct ScenarioInfo {
+  std::string kind;  // the system's kind
+  std::string file;
+  std::string name;  // e.g. "furniture/two_chairs_swap"; names the default output folder
+  std::string description;
+  int seeds = 1;     // seeds 1..seeds by default
+  int ci_seeds = 1;  // and 1..ci_seeds with --ci
+  int max_seed = 0;  // 0: any seed number is valid; N > 0: only 1..N (a dataset's cases)
+  std::string seed_noun = "seed";  // how progress lines call a seed ("case" for datasets)
+  std::vector<CriterionConfig> criteria;  // on the summary's metrics
+};
+
+class Scenario {
+ public:
+  virtual ~Scenario() = default;
+  virtual const ScenarioInfo& info() const = 0;
+  virtual const MetricCatalogue& metrics() const = 0;
+  // Compiles the scene and plans; throws sim::SceneError or ScenarioError naming the file and the field for
+  // anything the file got wrong that only the compiled scene can tell. Writes nothing.
+  virtual void Prepare(const RunContext& context) = 0;
+  // Runs one seed. A failure inside the run is record.completed = false with the reason; throwing is treated
+  // the same way by the core.
+  virtual std::unique_ptr<SeedResult> RunSeed(const SeedContext& seed) = 0;
+  // The kPooled metrics of the catalogue, from the completed seeds' results. Default: none.
+  virtual std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const;
+  // The system's report page(s) and data files, written into `out` (staged); every seed's result, in seed
+  // order, failed ones included.
+  virtual void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
+                           const OutputDir& out) const = 0;
+  // The numbers a progress line shows for a finished seed, e.g. "ate_mean x 0.012 m y 0.017 m". Default: none.
+  virtual std::string SeedHeadline(const SeedResult& result) const;
+};
+
+// A kind of scenario file: `kind: <kind>` at the top of the file selects it.
+class ScenarioSystem {
+ public:
+  virtual ~ScenarioSystem() = default;
+  virtual std::string kind() const = 0;
+  virtual std::string description() const = 0;  // one line
+  // Reads and validates the file (every key checked, criteria against the catalogue); throws ScenarioError
+  // naming the file and the field.
+  virtual std::unique_ptr<Scenario> Load(const std::string& file) const = 0;
+  // The catalogue of the system's metrics, as documentation (`testbed systems`).
+  virtual MetricCatalogue Metrics() const = 0;
+};
+
+}  // namespace scenarios

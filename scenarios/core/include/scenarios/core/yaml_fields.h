@@ -1,0 +1,151 @@
+// Strict YAML field reading for every system's scenario loader: unknown keys, wrong types and out-of-range
+// values become ScenarioError(file, field, what), never a silent default.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "scenarios/core/criteria.h"
+#include "scenarios/core/scenario_error.h"
+
+namespace scenarios::yaml_detail {
+
+// The file's top-level node; a missing, unparsable or empty file is a ScenarioError naming the file (and the
+// line, for a syntax error).
+inline YAML::Node LoadScenarioFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw ScenarioError(path, "file", "does not exist or is not a file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(path, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root.IsDefined() || root.IsNull()) throw ScenarioError(path, "(top level)", "file is empty");
+  return root;
+}
+
+// Reads one YAML mapping with a path prefix for error messages. Keys are checked against the mapping's
+// schema before any value is read, so a misspelt key is reported as such (never a silent default, and
+// never a confusing error about the field it was meant to be).
+class Fields {
+ public:
+  Fields(const std::string& file, const std::string& path, const YAML::Node& node,
+         std::initializer_list<const char*> allowed)
+      : file_(file), path_(path), node_(node), allowed_(allowed.begin(), allowed.end()) {
+    if (!node.IsMap()) Fail(path.empty() ? "(top level)" : path, "expected a mapping");
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed_.count(key)) {
+        std::string list;
+        for (const auto& a : allowed_) list += (list.empty() ? "" : ", ") + a;
+        Fail(Path(key), "unknown key (expected one of: " + list + ")");
+      }
+    }
+  }
+  std::string Path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
+    throw ScenarioError(file_, field, what);
+  }
+  bool Has(const std::string& key) {
+    Known(key);
+    return node_[key].IsDefined() && !node_[key].IsNull();
+  }
+  YAML::Node Node(const std::string& key) {
+    Known(key);
+    return node_[key];
+  }
+  template <typename T>
+  T Required(const std::string& key) {
+    if (!Has(key)) Fail(Path(key), "required field missing");
+    return As<T>(key);
+  }
+  template <typename T>
+  void Optional(const std::string& key, T* value) {
+    if (Has(key)) *value = As<T>(key);
+  }
+  double Positive(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value > 0.0)) Fail(Path(key), "must be > 0, got " + std::to_string(value));
+    return value;
+  }
+  double NonNegative(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value >= 0.0)) Fail(Path(key), "must be >= 0, got " + std::to_string(value));
+    return value;
+  }
+  double Rate(const std::string& key, double value) {
+    Optional(key, &value);
+    if (!(value >= 0.0 && value <= 1.0)) Fail(Path(key), "must be a rate in [0, 1], got " + std::to_string(value));
+    return value;
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  template <typename T>
+  T As(const std::string& key) {
+    try {
+      return node_[key].as<T>();
+    } catch (const YAML::Exception&) {
+      Fail(Path(key), std::string("expected ") + TypeName<T>());
+    }
+  }
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, std::string>) return "a string";
+    if constexpr (std::is_same_v<T, int>) return "an integer";
+    if constexpr (std::is_same_v<T, bool>) return "true or false";
+    return "a number";
+  }
+  void Known(const std::string& key) const {
+    if (!allowed_.count(key)) throw std::logic_error("scenario schema: '" + Path(key) + "' read but not declared");
+  }
+  std::string file_, path_;
+  YAML::Node node_;
+  std::set<std::string> allowed_;
+};
+
+// The top level of a scenario file of `kind`: the mapping with the allowed keys ("kind" is added), whose `kind`
+// must be present and equal `kind`.
+inline void CheckKind(Fields& f, const std::string& kind) {
+  const std::string k = f.Required<std::string>("kind");
+  if (k != kind) f.Fail("kind", "expected '" + kind + "', got '" + k + "'");
+}
+
+// The scene file (`scene`, relative to the scenario file; it must exist) and the models folder (`models_dir`, relative
+// to the scenario file, or ../models beside the scene), shared by every scenario kind.
+inline void ReadSceneAndModels(Fields& f, const std::filesystem::path& scenario_dir, std::string* scene_file,
+                               std::string* models_dir) {
+  *scene_file = (scenario_dir / f.Required<std::string>("scene")).lexically_normal().string();
+  if (!std::filesystem::is_regular_file(*scene_file)) f.Fail("scene", "no such file: " + *scene_file);
+  *models_dir = f.Has("models_dir")
+                    ? (scenario_dir / f.Required<std::string>("models_dir")).lexically_normal().string()
+                    : (std::filesystem::path(*scene_file).parent_path() / "../models").lexically_normal().string();
+}
+
+// The pass criteria list, shared by every scenario kind: metric, "<=" or ">=", threshold, reference.
+inline std::vector<CriterionConfig> ReadCriteria(Fields& f, const std::string& key) {
+  if (!f.Has(key)) f.Fail(f.Path(key), "required field missing: a scenario without pass criteria checks nothing");
+  const YAML::Node crit = f.Node(key);
+  if (!crit.IsSequence() || crit.size() == 0) f.Fail(f.Path(key), "expected a non-empty list");
+  std::vector<CriterionConfig> out;
+  for (size_t i = 0; i < crit.size(); ++i) {
+    const std::string p = f.Path(key) + "[" + std::to_string(i) + "]";
+    Fields k(f.file(), p, crit[i], {"metric", "op", "threshold", "reference"});
+    CriterionConfig cc;
+    cc.metric = k.Required<std::string>("metric");
+    cc.op = k.Required<std::string>("op");
+    if (cc.op != "<=" && cc.op != ">=") k.Fail(p + ".op", "expected \"<=\" or \">=\", got \"" + cc.op + "\"");
+    cc.threshold = k.Required<double>("threshold");
+    k.Optional("reference", &cc.reference);
+    out.push_back(cc);
+  }
+  return out;
+}
+
+}  // namespace scenarios::yaml_detail

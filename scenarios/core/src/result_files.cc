@@ -1,0 +1,171 @@
+#include "scenarios/core/result_files.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include "scenarios/core/text_format.h"
+
+namespace scenarios {
+namespace {
+
+using nlohmann::json;
+
+json NumberOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json MetricsJson(const std::map<std::string, double>& metrics) {
+  json j = json::object();
+  for (const auto& [name, value] : metrics) j[name] = NumberOrNull(value);
+  return j;
+}
+
+// Replace rather than throw on invalid UTF-8: a garbled failure reason must not cost the whole record.
+std::string Dump(const json& j, int indent) { return j.dump(indent, ' ', false, json::error_handler_t::replace); }
+
+// JUnit readers reject "nan" in a time attribute.
+std::string FormatSeconds(double s) { return std::isfinite(s) && s >= 0.0 ? FormatFixed(s, 3) : "0.000"; }
+
+double NumberOr(const json& j, const char* key, double fallback) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return fallback;
+  if (!it->is_number()) throw std::invalid_argument(std::string("run record: '") + key + "' is not a number");
+  return it->get<double>();
+}
+
+}  // namespace
+
+json RunRecordToJson(const RunRecord& run) {
+  json timings = json::array();
+  for (const StageTiming& s : run.timings) {
+    timings.push_back({{"stage", s.stage},
+                       {"count", s.count},
+                       {"mean_ms", NumberOrNull(s.mean_ms)},
+                       {"p95_ms", NumberOrNull(s.p95_ms)},
+                       {"max_ms", NumberOrNull(s.max_ms)}});
+  }
+  return {{"seed", run.seed},
+          {"completed", run.completed},
+          {"failure_reason", run.failure_reason},
+          {"sim_duration_s", NumberOrNull(run.sim_duration_s)},
+          {"wall_s", NumberOrNull(run.wall_s)},
+          {"metrics", MetricsJson(run.metrics)},
+          {"timings", timings}};
+}
+
+RunRecord RunRecordFromJson(const json& j) {
+  if (!j.is_object() || !j.contains("seed") || !j["seed"].is_number_integer() || !j.contains("completed")) {
+    throw std::invalid_argument("run record: expected an object with an integer 'seed' and 'completed'");
+  }
+  RunRecord r;
+  r.seed = j["seed"].get<int>();
+  r.completed = j["completed"].get<bool>();
+  if (j.contains("failure_reason") && j["failure_reason"].is_string()) r.failure_reason = j["failure_reason"];
+  const double nan = std::nan("");
+  r.sim_duration_s = NumberOr(j, "sim_duration_s", nan);
+  r.wall_s = NumberOr(j, "wall_s", nan);
+  if (j.contains("metrics")) {
+    for (const auto& [k, v] : j["metrics"].items()) r.metrics[k] = v.is_number() ? v.get<double>() : nan;
+  }
+  if (j.contains("timings")) {
+    for (const auto& t : j["timings"]) {
+      r.timings.push_back({t.value("stage", ""), t.value("count", 0), NumberOr(t, "mean_ms", nan),
+                           NumberOr(t, "p95_ms", nan), NumberOr(t, "max_ms", nan)});
+    }
+  }
+  return r;
+}
+
+void AppendRunJsonl(const std::string& path, const RunRecord& run) {
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  if (!out) throw std::runtime_error("cannot open '" + path + "' for appending: " + std::strerror(errno));
+  out << Dump(RunRecordToJson(run), -1) << '\n';
+  out.flush();
+  if (!out) throw std::runtime_error("failed appending to '" + path + "'");
+}
+
+json SummaryToJson(const ScenarioSummary& summary) {
+  json criteria = json::array();
+  for (const Criterion& c : summary.criteria) {
+    criteria.push_back({{"name", c.name},
+                        {"metric", c.metric},
+                        {"op", c.op},
+                        {"threshold", NumberOrNull(c.threshold)},
+                        {"value", NumberOrNull(c.value)},
+                        {"passed", c.passed},
+                        {"reference", c.reference}});
+  }
+  return {{"kind", summary.kind},
+          {"scenario", summary.scenario_name},
+          {"scenario_file", summary.scenario_file},
+          {"seeds", summary.seeds},
+          {"metrics", MetricsJson(summary.metrics)},
+          {"criteria", criteria},
+          {"passed", summary.passed},
+          {"wall_s", NumberOrNull(summary.wall_s)},
+          {"revision", summary.revision},
+          {"command", summary.command}};
+}
+
+void WriteSummaryJson(const std::string& path, const ScenarioSummary& summary) {
+  WriteFileAtomically(path, Dump(SummaryToJson(summary), 2) + "\n");
+}
+
+void WriteJUnit(const std::string& path, const ScenarioSummary& summary, const std::vector<RunRecord>& runs) {
+  const auto failed_criteria =
+      std::count_if(summary.criteria.begin(), summary.criteria.end(), [](const Criterion& c) { return !c.passed; });
+  const auto failed_runs = std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) { return !r.completed; });
+  const std::string tests = std::to_string(summary.criteria.size() + runs.size());
+  const std::string failures = std::to_string(failed_criteria + failed_runs);
+  const std::string suite = EscapeXml(summary.scenario_name);
+  const std::string time = FormatSeconds(summary.wall_s);
+
+  std::string seeds;
+  for (int s : summary.seeds) seeds += (seeds.empty() ? "" : ",") + std::to_string(s);
+
+  std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  x += "<testsuites name=\"" + suite + "\" tests=\"" + tests + "\" failures=\"" + failures +
+       "\" errors=\"0\" time=\"" + time + "\">\n";
+  x += "  <testsuite name=\"" + suite + "\" tests=\"" + tests + "\" failures=\"" + failures +
+       "\" errors=\"0\" skipped=\"0\" time=\"" + time + "\">\n";
+  x += "    <properties>\n";
+  x += "      <property name=\"kind\" value=\"" + EscapeXml(summary.kind) + "\"/>\n";
+  x += "      <property name=\"scenario_file\" value=\"" + EscapeXml(summary.scenario_file) + "\"/>\n";
+  x += "      <property name=\"seeds\" value=\"" + seeds + "\"/>\n";
+  x += "      <property name=\"revision\" value=\"" + EscapeXml(summary.revision) + "\"/>\n";
+  x += "      <property name=\"command\" value=\"" + EscapeXml(summary.command) + "\"/>\n";
+  x += "    </properties>\n";
+  for (const RunRecord& r : runs) {
+    x += "    <testcase classname=\"" + suite + "\" name=\"seed_" + std::to_string(r.seed) + "\" time=\"" +
+         FormatSeconds(r.wall_s) + "\"";
+    if (r.completed) {
+      x += "/>\n";
+      continue;
+    }
+    const std::string reason = r.failure_reason.empty() ? "no reason recorded" : r.failure_reason;
+    const std::string body = "seed " + std::to_string(r.seed) + " stopped after " +
+                             FormatSignificant(r.sim_duration_s, 6) + " s of simulation: " + reason;
+    x += ">\n      <failure message=\"" + EscapeXml("run aborted: " + reason) + "\" type=\"RunAborted\">" +
+         EscapeXml(body) + "</failure>\n    </testcase>\n";
+  }
+  for (const Criterion& c : summary.criteria) {
+    x += "    <testcase classname=\"" + suite + "\" name=\"" + EscapeXml(c.name) + "\" time=\"0.000\"";
+    if (c.passed) {
+      x += "/>\n";
+      continue;
+    }
+    const std::string message =
+        FormatSignificant(c.value, 6) + " " + c.op + " " + FormatSignificant(c.threshold, 6) + " failed";
+    std::string body = "metric " + c.metric + " = " + FormatSignificant(c.value, 9) + ", required " + c.op + " " +
+                       FormatSignificant(c.threshold, 9);
+    if (!c.reference.empty()) body += " (" + c.reference + ")";
+    x += ">\n      <failure message=\"" + EscapeXml(message) + "\" type=\"CriterionFailed\">" + EscapeXml(body) +
+         "</failure>\n    </testcase>\n";
+  }
+  x += "  </testsuite>\n</testsuites>\n";
+  WriteFileAtomically(path, x);
+}
+
+}  // namespace scenarios

@@ -1,0 +1,136 @@
+#include "scenarios/furniture/system.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "scenarios/furniture/config.h"
+#include "scenarios/furniture/report_page.h"
+#include "scenarios/furniture/runner.h"
+#include "scenarios/furniture/scoring.h"
+#include "scenarios/reporting/tum.h"
+
+namespace scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FurnitureSeedResult : public SeedResult {
+ public:
+  std::vector<ObjectTrajectory> objects;
+  std::string scene_svg;
+};
+
+// Every k-th camera frame of the first seed with the detections drawn, for looking at what the detector saw:
+// colour with keypoints (green: an instance's keypoints, red: its class label), and depth.
+FurnitureFrameHook FrameWriter(const fs::path& dir, int every) {
+  return [dir, every, n = 0](const FurnitureFrameView& f) mutable {
+    if (n++ % every != 0) return;
+    cv::Mat bgr;
+    cv::cvtColor(f.images->rgb, bgr, cv::COLOR_RGB2BGR);
+    for (const auto& d : *f.detections) {
+      cv::Point2d sum(0, 0);
+      int k = 0;
+      for (const auto& kp : d.keypoints) {
+        if (kp.score <= 0) continue;
+        cv::circle(bgr, cv::Point2d(kp.u, kp.v), 3, cv::Scalar(0, 255, 0), -1, cv::LINE_AA);
+        sum += cv::Point2d(kp.u, kp.v);
+        ++k;
+      }
+      if (k) cv::putText(bgr, d.class_name, sum / k, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+    }
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06.2f", f.t);
+    cv::imwrite((dir / (std::string(name) + "_rgb.png")).string(), bgr);
+    cv::Mat depth8;
+    f.images->depth.convertTo(depth8, CV_8U, 255.0 / 8.0);
+    cv::imwrite((dir / (std::string(name) + "_depth.png")).string(), depth8);
+  };
+}
+
+class FurnitureScenario : public Scenario {
+ public:
+  explicit FurnitureScenario(FurnitureScenarioConfig config) : config_(std::move(config)) {
+    info_.kind = "furniture";
+    info_.file = config_.file;
+    info_.name = config_.name;
+    info_.description = config_.description;
+    info_.seeds = config_.seeds;
+    info_.ci_seeds = config_.ci_seeds;
+    info_.criteria = config_.criteria;
+  }
+
+  const ScenarioInfo& info() const override { return info_; }
+  const MetricCatalogue& metrics() const override { return FurnitureMetrics(); }
+
+  void Prepare(const RunContext& context) override { runner_ = std::make_unique<FurnitureRunner>(config_, *context.gl); }
+
+  std::unique_ptr<SeedResult> RunSeed(const SeedContext& seed) override {
+    FurnitureFrameHook hook;
+    if (seed.save_frames_every > 0) hook = FrameWriter(seed.staging / "frames", seed.save_frames_every);
+    FurnitureRun run = runner_->RunSeed(seed.seed, hook);
+    fs::create_directories(seed.staging / "trajectories");
+    for (const auto& o : run.objects) {
+      const fs::path base = seed.staging / "trajectories" / ("seed" + std::to_string(seed.seed) + "_" + o.object_name);
+      WriteTumTrajectory(base.string() + "_gt.tum", o.t, o.ground_truth);
+      WriteTumTrajectory(base.string() + "_est.tum", o.t, o.estimate, &o.estimate_valid);
+    }
+    auto result = std::make_unique<FurnitureSeedResult>();
+    result->objects = std::move(run.objects);
+    result->scene_svg = std::move(run.scene_svg);
+    result->record = static_cast<RunRecord&&>(std::move(run));
+    return result;
+  }
+
+  void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
+                   const OutputDir& out) const override {
+    std::vector<FurnitureRun> runs;
+    for (const SeedResult* s : seeds) {
+      FurnitureRun r;
+      static_cast<RunRecord&>(r) = s->record;
+      if (const auto* f = dynamic_cast<const FurnitureSeedResult*>(s)) {
+        r.objects = f->objects;
+        r.scene_svg = f->scene_svg;
+      }
+      runs.push_back(std::move(r));
+    }
+    WriteFurnitureReportHtml(out.Path("report.html").string(), summary, runs);
+  }
+
+  std::string SeedHeadline(const SeedResult& r) const override {
+    const auto& m = r.record.metrics;
+    auto metric = [&](const char* k) { return m.count(k) ? m.at(k) : NAN; };
+    return fmt::format("ate_mean x {:.3f} m y {:.3f} m yaw {:.2f} deg  success {}  rtf {:.2f}", metric("ate_mean_x_m"),
+                       metric("ate_mean_y_m"), metric("ate_mean_yaw_deg"),
+                       m.count("success_rate") ? fmt::format("{:.2f}", metric("success_rate")) : "-",
+                       metric("real_time_factor"));
+  }
+
+ private:
+  FurnitureScenarioConfig config_;
+  ScenarioInfo info_;
+  std::unique_ptr<FurnitureRunner> runner_;
+};
+
+class FurnitureSystem : public ScenarioSystem {
+ public:
+  std::string kind() const override { return "furniture"; }
+  std::string description() const override {
+    return "omni robots carrying furniture, tracked by a fixed RGB-D camera (ref 000): ATE, closed-loop success";
+  }
+  std::unique_ptr<Scenario> Load(const std::string& file) const override {
+    return std::make_unique<FurnitureScenario>(LoadFurnitureScenario(file));
+  }
+  MetricCatalogue Metrics() const override { return FurnitureMetrics(); }
+};
+
+}  // namespace
+
+std::unique_ptr<ScenarioSystem> MakeFurnitureSystem() { return std::make_unique<FurnitureSystem>(); }
+
+}  // namespace scenarios

@@ -1,0 +1,272 @@
+// Tests of the scenario core on a fake system (no simulator): seed selection, the seed loop with a failing seed,
+// staging and what lands in the output folder, pooling by the catalogue and by the system, criteria, and the kind
+// registry's errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/core/criteria.h"
+#include "scenarios/core/metric_catalogue.h"
+#include "scenarios/core/output_dir.h"
+#include "scenarios/core/scenario_error.h"
+#include "scenarios/core/scenario_runner.h"
+#include "scenarios/core/system_registry.h"
+#include "test_support/scenario_output_files.h"
+
+namespace scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::Lines;
+using test_support::ReadFile;
+
+fs::path Scratch(const std::string& name) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("scenario_core_test_" + name);
+  fs::remove_all(p);
+  fs::remove_all(p.string() + ".partial");
+  return p;
+}
+
+// A system whose seed k scores k / 10 and takes the pooled metric from its results; seed `throw_on` throws and
+// seed `fail_on` reports a failure.
+class FakeSeed : public SeedResult {
+ public:
+  double payload = 0;
+};
+
+class FakeScenario : public Scenario {
+ public:
+  FakeScenario() {
+    info_.kind = "fake";
+    info_.file = "fake.yaml";
+    info_.name = "fake/scenario";
+    info_.seeds = 5;
+    info_.ci_seeds = 2;
+    info_.criteria = {{"score_mean", ">=", 0.1, "unit"}, {"payload_sum", "<=", 100, ""}};
+    catalogue_ = {{"score_mean", "1", Pooling::kMean, "k / 10"},
+                  {"score_max", "1", Pooling::kMax, ""},
+                  {"success_rate", "1", Pooling::kRate, ""},
+                  {"payload_sum", "count", Pooling::kPooled, "sum of the seeds' payloads"}};
+  }
+  const ScenarioInfo& info() const override { return info_; }
+  const MetricCatalogue& metrics() const override { return catalogue_; }
+  void Prepare(const RunContext&) override { prepared = true; }
+  std::unique_ptr<SeedResult> RunSeed(const SeedContext& seed) override {
+    ran.push_back(seed.seed);
+    frames_every.push_back(seed.save_frames_every);
+    if (seed.seed == throw_on) throw std::out_of_range("map::at");
+    auto r = std::make_unique<FakeSeed>();
+    r->record.completed = seed.seed != fail_on;
+    if (!r->record.completed) r->record.failure_reason = "physics instability";
+    r->record.metrics = {{"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", 1.0}};
+    r->payload = seed.seed;
+    // What a system writes per seed lands in the staging folder first.
+    std::ofstream(seed.staging / ("seed" + std::to_string(seed.seed) + ".txt")) << seed.seed;
+    return r;
+  }
+  std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
+    double sum = 0;
+    for (const SeedResult* s : completed) sum += static_cast<const FakeSeed*>(s)->payload;
+    pooled_seeds = completed.size();
+    return {{"payload_sum", sum}};
+  }
+  void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
+                   const OutputDir& out) const override {
+    reported_seeds = seeds.size();
+    out.WriteFile("report.html", "<p>" + summary.scenario_name + "</p>");
+  }
+
+  bool prepared = false;
+  int throw_on = -1, fail_on = -1;
+  std::vector<int> ran, frames_every;
+  mutable size_t pooled_seeds = 0, reported_seeds = 0;
+
+ private:
+  ScenarioInfo info_;
+  MetricCatalogue catalogue_;
+};
+
+TEST(SelectSeeds, DefaultCiCountAndSpecs) {
+  FakeScenario s;
+  EXPECT_EQ(SelectSeeds(s.info(), false, 0, ""), (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(SelectSeeds(s.info(), true, 0, ""), (std::vector<int>{1, 2}));
+  EXPECT_EQ(SelectSeeds(s.info(), true, 3, ""), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(SelectSeeds(s.info(), false, 0, "7"), (std::vector<int>{7}));
+  EXPECT_EQ(SelectSeeds(s.info(), false, 0, "3-5"), (std::vector<int>{3, 4, 5}));
+  EXPECT_EQ(SelectSeeds(s.info(), false, 0, "9,2-3,2"), (std::vector<int>{9, 2, 3}));  // order kept, no repeats
+  for (const char* bad : {"0", "x", "3-", "-2", "5-3", "1,,2", "2.5"}) {
+    try {
+      SelectSeeds(s.info(), false, 0, bad);
+      ADD_FAILURE() << "accepted --seed " << bad;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.field(), "--seed") << bad;
+      EXPECT_EQ(e.file(), "fake.yaml");
+    }
+  }
+}
+
+TEST(SelectSeeds, ASeedBeyondTheScenariosCasesIsBadInput) {
+  ScenarioInfo info;
+  info.file = "cases.yaml";
+  info.seeds = info.ci_seeds = info.max_seed = 4;
+  info.seed_noun = "case";
+  EXPECT_EQ(SelectSeeds(info, false, 0, "4").size(), 1u);
+  try {
+    SelectSeeds(info, false, 0, "2-5");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("case 5 does not exist"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(SelectSeeds(info, false, 6, ""), ScenarioError);
+}
+
+TEST(Criteria, OneNameFormatNanFailsAndUnknownMetricsAreNamed) {
+  EXPECT_EQ(CriterionName({"ate_mean_x_m", "<=", 0.3, ""}), "ate_mean_x_m <= 0.3");
+  EXPECT_EQ(CriterionName({"frames", ">=", 1500, ""}), "frames >= 1500");
+  EXPECT_EQ(CriterionName({"x", "<=", 0.0421, ""}), "x <= 0.0421");
+  const auto c = EvaluateCriteria({{"a", "<=", 1, "r"}, {"b", ">=", 1, ""}, {"missing", "<=", 1, ""}},
+                                  {{"a", 1.0}, {"b", std::numeric_limits<double>::quiet_NaN()}});
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_TRUE(c[0].passed);  // bounds are inclusive
+  EXPECT_EQ(c[0].reference, "r");
+  EXPECT_FALSE(c[1].passed);
+  EXPECT_FALSE(c[2].passed);
+  const MetricCatalogue cat = {{"a", "1", Pooling::kMean, ""}, {"timing_*_ms", "ms", Pooling::kMean, ""}};
+  EXPECT_NO_THROW(CheckCriteriaMetrics("f.yaml", "criteria", {{"timing_render_ms", "<=", 1, ""}}, cat));
+  EXPECT_NO_THROW(CheckCriteriaMetrics("f.yaml", "criteria", {{"runs_completed", ">=", 1, ""}}, cat));
+  try {
+    CheckCriteriaMetrics("f.yaml", "cases[1].criteria", {{"a", "<=", 1, ""}, {"aa", "<=", 1, ""}}, cat);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "cases[1].criteria[1].metric");
+    EXPECT_NE(std::string(e.what()).find("unknown metric 'aa' (known: runs_completed, a, timing_*_ms)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(MetricCatalogue({{"a", "1", Pooling::kMean, ""}, {"a", "1", Pooling::kMax, ""}}), std::logic_error);
+}
+
+TEST(RunScenario, SeedsRunInOrderAFailingSeedFailsAloneAndOutputsAreComplete) {
+  FakeScenario s;
+  s.throw_on = 2;
+  const fs::path out = Scratch("full");
+  fs::create_directories(out.string() + ".partial");  // a stale staging folder from a crashed run
+  std::ofstream(out.string() + ".partial/stale.txt") << "x";
+  RunOptions options;
+  options.seeds = {1, 2, 3};
+  options.save_frames_every = 5;
+  options.command = "testbed run fake.yaml";
+  const ScenarioSummary summary = RunScenario(s, options, out);
+
+  EXPECT_EQ(s.ran, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(s.frames_every, (std::vector<int>{5, 0, 0}));  // frames of the first seed only
+  EXPECT_EQ(s.pooled_seeds, 2u);                          // pooling sees the completed seeds
+  EXPECT_EQ(s.reported_seeds, 3u);                        // the report every seed
+  EXPECT_NEAR(summary.metrics.at("score_mean"), 0.2, 1e-12);
+  EXPECT_NEAR(summary.metrics.at("score_max"), 0.3, 1e-12);
+  EXPECT_NEAR(summary.metrics.at("success_rate"), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(summary.metrics.at("payload_sum"), 4.0, 1e-12);
+  EXPECT_NEAR(summary.metrics.at("runs_completed"), 2.0 / 3.0, 1e-12);
+  ASSERT_EQ(summary.criteria.size(), 3u);
+  EXPECT_EQ(summary.criteria[2].metric, "runs_completed");
+  EXPECT_FALSE(summary.criteria[2].passed);
+  EXPECT_FALSE(summary.passed);
+  EXPECT_EQ(summary.kind, "fake");
+  EXPECT_EQ(summary.seeds, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(summary.command, "testbed run fake.yaml");
+  EXPECT_EQ(summary.revision, BuildRevision());
+  EXPECT_FALSE(summary.revision.empty());
+
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  for (const char* f : {"runs.jsonl", "summary.json", "junit.xml", "report.html", "seed1.txt", "seed3.txt"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  const auto lines = Lines(ReadFile((out / "runs.jsonl").string()));
+  ASSERT_EQ(lines.size(), 3u);
+  const auto second = nlohmann::json::parse(lines[1]);
+  EXPECT_EQ(second.at("seed"), 2);
+  EXPECT_EQ(second.at("completed"), false);
+  EXPECT_EQ(second.at("failure_reason"), "map::at");
+  const auto j = nlohmann::json::parse(ReadFile((out / "summary.json").string()));
+  EXPECT_EQ(j.at("passed"), false);
+  EXPECT_DOUBLE_EQ(j.at("metrics").at("payload_sum").get<double>(), 4.0);
+}
+
+TEST(RunScenario, ASubsetOfSeedsGivesTheSameSeedNumbersAsTheFullRun) {
+  FakeScenario full, one;
+  const fs::path all_dir = Scratch("all"), one_dir = Scratch("one");
+  RunOptions options;
+  options.seeds = {1, 2, 3, 4};
+  RunScenario(full, options, all_dir);
+  options.seeds = {3};
+  const ScenarioSummary s = RunScenario(one, options, one_dir);
+  EXPECT_EQ(one.ran, (std::vector<int>{3}));
+  EXPECT_NEAR(s.metrics.at("score_mean"), 0.3, 1e-12);
+  const auto three = nlohmann::json::parse(Lines(ReadFile((all_dir / "runs.jsonl").string()))[2]);
+  const auto alone = nlohmann::json::parse(Lines(ReadFile((one_dir / "runs.jsonl").string()))[0]);
+  EXPECT_EQ(three.at("seed"), 3);
+  EXPECT_EQ(three.at("metrics"), alone.at("metrics"));
+}
+
+TEST(OutputDir, NothingUnderTheFinalNameUntilCommit) {
+  const fs::path out = Scratch("staged");
+  fs::create_directories(out);
+  std::ofstream(out / "old.txt") << "previous result";
+  OutputDir dir(out);
+  dir.WriteFile("a/b.txt", "new");
+  EXPECT_TRUE(fs::exists(out / "old.txt"));
+  EXPECT_FALSE(fs::exists(out / "a"));
+  dir.Commit();
+  EXPECT_FALSE(fs::exists(out / "old.txt"));
+  EXPECT_EQ(ReadFile((out / "a/b.txt").string()), "new");
+  EXPECT_THROW(dir.Commit(), std::logic_error);
+}
+
+class FakeSystem : public ScenarioSystem {
+ public:
+  std::string kind() const override { return "fake"; }
+  std::string description() const override { return "a fake"; }
+  std::unique_ptr<Scenario> Load(const std::string&) const override { return std::make_unique<FakeScenario>(); }
+  MetricCatalogue Metrics() const override { return {}; }
+};
+
+TEST(SystemRegistry, KindSelectsTheSystemAndBadKindsAreNamed) {
+  SystemRegistry r;
+  r.Add(std::make_unique<FakeSystem>());
+  EXPECT_THROW(r.Add(std::make_unique<FakeSystem>()), std::logic_error);
+  const fs::path dir = Scratch("registry");
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream((dir / name).string()) << text;
+    return (dir / name).string();
+  };
+  EXPECT_EQ(r.Load(write("ok.yaml", "kind: fake\nname: x\n"))->info().kind, "fake");
+  for (const auto& [file, text, what] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"none.yaml", "name: x\n", "required field missing (one of: fake)"},
+           {"other.yaml", "kind: rocket\n", "unknown kind 'rocket' (known: fake)"},
+           {"list.yaml", "kind: [a, b]\n", "expected a string"}}) {
+    const std::string path = write(file, text);
+    try {
+      r.Load(path);
+      ADD_FAILURE() << file;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(e.field(), "kind");
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(r.Load((dir / "missing.yaml").string()), ScenarioError);
+}
+
+}  // namespace
+}  // namespace scenarios

@@ -1,0 +1,671 @@
+// Tests of the dataset exporters: each output is read back the way its consumer would read it (JSON parser,
+// OpenCV's PNG reader, the YOLO line format, COCO polygons rasterised again) and compared with the input.
+#include "scenarios/dataset_cell/export.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr double kDepthScale = 0.1;  // mm per unit
+
+std::string TempDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("dataset_export_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in.good()) << "cannot read " << path;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+// Every file under dir, relative to it.
+std::set<std::string> FilesUnder(const std::string& dir) {
+  std::set<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files.insert(fs::relative(e.path(), dir).generic_string());
+  return files;
+}
+
+// Expects `f` to throw E with a message containing `needle`.
+template <typename E, typename F>
+void ExpectThrowContaining(F f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning '" << needle << "'";
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+perception::CameraIntrinsics TestIntrinsics() {
+  perception::CameraIntrinsics K;
+  K.width = 64;
+  K.height = 48;
+  K.fx = 61.25;
+  K.fy = 60.75;
+  K.cx = 31.5;
+  K.cy = 23.25;
+  return K;
+}
+
+Eigen::Isometry3d Pose(double angle, const Eigen::Vector3d& axis, const Eigen::Vector3d& t) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+  X.translation() = t;
+  return X;
+}
+
+// Independent of the writer: scans the pixels.
+std::array<int, 4> ExtremesBox(const cv::Mat& mask) {
+  int x0 = mask.cols, y0 = mask.rows, x1 = -1, y1 = -1;
+  for (int r = 0; r < mask.rows; ++r)
+    for (int c = 0; c < mask.cols; ++c)
+      if (mask.at<uchar>(r, c)) {
+        x0 = std::min(x0, c), y0 = std::min(y0, r), x1 = std::max(x1, c), y1 = std::max(y1, r);
+      }
+  if (x1 < 0) return {-1, -1, -1, -1};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+// bop_toolkit's calc_2d_bbox: w = right - left, h = bottom - top.
+std::array<int, 4> BopExtremesBox(const cv::Mat& mask) {
+  std::array<int, 4> b = ExtremesBox(mask);
+  if (b[0] >= 0) {
+    b[2] -= 1;
+    b[3] -= 1;
+  }
+  return b;
+}
+
+// Three images, 1-2 objects each, with masks, an occluder, invalid and out-of-range depth.
+std::vector<DatasetImage> SyntheticScene() {
+  const perception::CameraIntrinsics K = TestIntrinsics();
+  cv::RNG rng(7);
+  std::vector<DatasetImage> images;
+  const int ids[] = {0, 3, 7};
+  for (int n = 0; n < 3; ++n) {
+    DatasetImage im;
+    im.im_id = ids[n];
+    im.intrinsics = K;
+    im.rgb.create(K.height, K.width, CV_8UC3);
+    rng.fill(im.rgb, cv::RNG::UNIFORM, 0, 256);
+    im.depth.create(K.height, K.width, CV_32FC1);
+    for (int r = 0; r < K.height; ++r)
+      for (int c = 0; c < K.width; ++c) im.depth.at<float>(r, c) = 0.5f + 0.031f * c + 0.0173f * r + 0.1f * n;
+    im.depth.at<float>(0, 0) = 0.0f;
+    im.depth.at<float>(0, 1) = std::numeric_limits<float>::quiet_NaN();
+    im.depth.at<float>(0, 2) = 7.0f;   // 70000 units at 0.1 mm: does not fit 16 bits
+    im.depth.at<float>(0, 3) = -1.0f;  // negative: invalid
+    for (int r = 10; r < 20; ++r) im.depth.at<float>(r, 12 + 4 * n) = 0.0f;  // a hole through object 0
+    im.X_camera_world = Pose(0.3 + 0.2 * n, {1, 2, 3}, {0.1 * n, -0.25, 1.75});
+
+    const int n_objects = n == 1 ? 1 : 2;
+    for (int i = 0; i < n_objects; ++i) {
+      ObjectLabel o;
+      o.obj_id = i + 1 + n % 2;
+      o.X_camera_object = Pose(0.7 * (i + 1) + n, {0.2, -1, 0.5}, {0.05 * (i - 0.5), 0.02 * n, 0.9 + 0.3 * i});
+      o.mask = cv::Mat::zeros(K.height, K.width, CV_8UC1);
+      if (i == 0) {
+        cv::circle(o.mask, {12 + 4 * n, 16}, 9, 255, cv::FILLED);
+      } else {
+        cv::rectangle(o.mask, cv::Rect(30, 20 + n, 25, 15), 255, cv::FILLED);
+      }
+      o.mask_visib = o.mask.clone();
+      cv::rectangle(o.mask_visib, cv::Rect(0, 0, 16 + 2 * n, 13), 0, cv::FILLED);  // occluded top-left
+      o.px_count_all = cv::countNonZero(o.mask);
+      o.px_count_visib = cv::countNonZero(o.mask_visib);
+      int valid = 0;
+      for (int r = 0; r < K.height; ++r)
+        for (int c = 0; c < K.width; ++c) valid += o.mask.at<uchar>(r, c) && im.depth.at<float>(r, c) > 0.0f;
+      o.px_count_valid = valid;
+      o.visib_fract = double(o.px_count_visib) / o.px_count_all;
+      // Object 1 carries an amodal box reaching out of the image (written as given); object 0 leaves its
+      // boxes to be computed from the masks.
+      if (i == 1) o.bbox_obj = {-3, 20 + n, 60, 15};
+      o.box3d_centre_object = {0.01, -0.02, 0.03 * (i + 1)};
+      o.box3d_size = {0.08, 0.12, 0.05 + 0.01 * n};
+      im.objects.push_back(o);
+    }
+    images.push_back(im);
+  }
+  return images;
+}
+
+void ExpectMatrixRowMajor(const json& j, const Eigen::Matrix3d& R, const std::string& what) {
+  ASSERT_TRUE(j.is_array()) << what;
+  ASSERT_EQ(j.size(), 9u) << what;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_TRUE(j[3 * r + c].is_number()) << what;
+      EXPECT_NEAR(j[3 * r + c].get<double>(), R(r, c), 1e-15) << what << " (" << r << ", " << c << ")";
+    }
+}
+
+// In mm from metres; 1e-9 mm is far below the 1e-6 mm the format promises.
+void ExpectMillimetres(const json& j, const Eigen::Vector3d& p_m, const std::string& what) {
+  ASSERT_TRUE(j.is_array()) << what;
+  ASSERT_EQ(j.size(), 3u) << what;
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(j[k].is_number()) << what;
+    EXPECT_NEAR(j[k].get<double>(), 1000.0 * p_m[k], 1e-9) << what << "[" << k << "]";
+  }
+}
+
+std::array<int, 4> JsonBox(const json& j) {
+  EXPECT_TRUE(j.is_array() && j.size() == 4u);
+  for (const json& v : j) EXPECT_TRUE(v.is_number_integer());
+  return {j[0].get<int>(), j[1].get<int>(), j[2].get<int>(), j[3].get<int>()};
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// BOP.
+
+TEST(BopSceneWriter, WritesEveryFileUnderItsBopNameAndReadsBackEveryField) {
+  const std::string root = TempDir("bop_scene");
+  const std::string scene_dir = root + "/train/000001";
+  const std::vector<DatasetImage> images = SyntheticScene();
+  {
+    BopSceneWriterOptions options;
+    options.scene_dir = scene_dir;
+    options.depth_scale = kDepthScale;
+    BopSceneWriter writer(options);
+    for (const DatasetImage& im : images) writer.Add(im);
+    EXPECT_FALSE(fs::exists(scene_dir)) << "the scene appears only when complete";
+    writer.Finish();
+  }
+  EXPECT_FALSE(fs::exists(scene_dir + ".tmp"));
+
+  std::set<std::string> expected = {"scene_camera.json", "scene_gt.json", "scene_gt_info.json",
+                                    "scene_gt_3d_boxes.json"};
+  for (const char* id : {"000000", "000003", "000007"}) {
+    expected.insert(std::string("rgb/") + id + ".png");
+    expected.insert(std::string("depth/") + id + ".png");
+  }
+  for (const char* name : {"000000_000000", "000000_000001", "000003_000000", "000007_000000", "000007_000001"}) {
+    expected.insert(std::string("mask/") + name + ".png");
+    expected.insert(std::string("mask_visib/") + name + ".png");
+  }
+  EXPECT_EQ(FilesUnder(scene_dir), expected);
+
+  // BOP's key layout: string image ids at the top level.
+  const json raw_gt = json::parse(ReadFile(scene_dir + "/scene_gt.json"));
+  std::set<std::string> keys;
+  for (const auto& [k, v] : raw_gt.items()) keys.insert(k);
+  EXPECT_EQ(keys, (std::set<std::string>{"0", "3", "7"}));
+
+  const BopScene scene = ReadBopScene(scene_dir);
+  ASSERT_EQ(scene.camera.size(), 3u);
+  ASSERT_EQ(scene.gt.size(), 3u);
+  ASSERT_EQ(scene.gt_info.size(), 3u);
+  ASSERT_EQ(scene.gt_3d_boxes.size(), 3u);
+  const perception::CameraIntrinsics K = TestIntrinsics();
+  for (const DatasetImage& im : images) {
+    SCOPED_TRACE("im_id " + std::to_string(im.im_id));
+    const json& cam = scene.camera.at(im.im_id);
+    const std::vector<double> cam_K = cam.at("cam_K").get<std::vector<double>>();
+    EXPECT_EQ(cam_K, (std::vector<double>{K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1}));
+    ASSERT_TRUE(cam.at("depth_scale").is_number());
+    EXPECT_DOUBLE_EQ(cam.at("depth_scale").get<double>(), kDepthScale);
+    ExpectMatrixRowMajor(cam.at("cam_R_w2c"), im.X_camera_world.linear(), "cam_R_w2c");
+    ExpectMillimetres(cam.at("cam_t_w2c"), im.X_camera_world.translation(), "cam_t_w2c");
+
+    const json& gts = scene.gt.at(im.im_id);
+    const json& infos = scene.gt_info.at(im.im_id);
+    const json& boxes = scene.gt_3d_boxes.at(im.im_id);
+    ASSERT_EQ(gts.size(), im.objects.size());
+    ASSERT_EQ(infos.size(), im.objects.size());
+    ASSERT_EQ(boxes.size(), im.objects.size());
+    for (std::size_t i = 0; i < im.objects.size(); ++i) {
+      SCOPED_TRACE("gt " + std::to_string(i));
+      const ObjectLabel& o = im.objects[i];
+      EXPECT_EQ(gts[i].at("obj_id").get<int>(), o.obj_id);
+      ExpectMatrixRowMajor(gts[i].at("cam_R_m2c"), o.X_camera_object.linear(), "cam_R_m2c");
+      ExpectMillimetres(gts[i].at("cam_t_m2c"), o.X_camera_object.translation(), "cam_t_m2c");
+
+      const json& info = infos[i];
+      EXPECT_EQ(JsonBox(info.at("bbox_obj")), i == 1 ? o.bbox_obj : BopExtremesBox(o.mask));
+      EXPECT_EQ(JsonBox(info.at("bbox_visib")), BopExtremesBox(o.mask_visib));
+      EXPECT_EQ(info.at("px_count_all").get<int>(), o.px_count_all);
+      EXPECT_EQ(info.at("px_count_valid").get<int>(), o.px_count_valid);
+      EXPECT_EQ(info.at("px_count_visib").get<int>(), o.px_count_visib);
+      if (i == 0) {
+        EXPECT_LT(o.px_count_valid, o.px_count_all) << "the test's depth hole must reach object 0";
+      }
+      EXPECT_DOUBLE_EQ(info.at("visib_fract").get<double>(), o.visib_fract);
+
+      // The 3D box: centre in the camera frame, rotation, size, and the corners projected by a plain K.
+      const json& box = boxes[i];
+      EXPECT_EQ(box.at("obj_id").get<int>(), o.obj_id);
+      ExpectMillimetres(box.at("center_m2c"), o.X_camera_object * o.box3d_centre_object, "center_m2c");
+      ExpectMatrixRowMajor(box.at("R_m2c"), o.X_camera_object.linear(), "R_m2c");
+      ExpectMillimetres(box.at("size"), o.box3d_size, "size");
+      const json& corners = box.at("corners_2d");
+      ASSERT_EQ(corners.size(), 8u);
+      Eigen::Matrix3d Kmat;
+      Kmat << K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1;
+      int k = 0;
+      for (double sx : {-0.5, 0.5})
+        for (double sy : {-0.5, 0.5})
+          for (double sz : {-0.5, 0.5}) {
+            const Eigen::Vector3d corner_object =
+                o.box3d_centre_object +
+                Eigen::Vector3d(sx * o.box3d_size.x(), sy * o.box3d_size.y(), sz * o.box3d_size.z());
+            const Eigen::Vector3d uvw = Kmat * (o.X_camera_object * corner_object);
+            ASSERT_TRUE(corners[k].is_array()) << "corner " << k;
+            ASSERT_EQ(corners[k].size(), 2u);
+            EXPECT_NEAR(corners[k][0].get<double>(), uvw.x() / uvw.z(), 1e-9) << "corner " << k;
+            EXPECT_NEAR(corners[k][1].get<double>(), uvw.y() / uvw.z(), 1e-9) << "corner " << k;
+            ++k;
+          }
+
+      // Masks: identical, 0 / 255, single channel.
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d_%06d.png", im.im_id, static_cast<int>(i));
+      const cv::Mat mask = cv::imread(scene_dir + "/mask/" + name, cv::IMREAD_UNCHANGED);
+      const cv::Mat mask_visib = cv::imread(scene_dir + "/mask_visib/" + name, cv::IMREAD_UNCHANGED);
+      ASSERT_EQ(mask.type(), CV_8UC1);
+      ASSERT_EQ(mask_visib.type(), CV_8UC1);
+      EXPECT_EQ(cv::countNonZero(mask != o.mask), 0);
+      EXPECT_EQ(cv::countNonZero(mask_visib != o.mask_visib), 0);
+    }
+
+    char name[16];
+    std::snprintf(name, sizeof name, "%06d.png", im.im_id);
+    // RGB: PNG stores BGR for OpenCV; read back and converted it is the input exactly.
+    const cv::Mat bgr = cv::imread(scene_dir + "/rgb/" + name, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(bgr.type(), CV_8UC3);
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    EXPECT_EQ(cv::norm(rgb, im.rgb, cv::NORM_INF), 0.0);
+
+    // Depth: uint16 of depth_mm / depth_scale; back within half a unit; invalid and too far give 0.
+    const std::string depth_path = scene_dir + "/depth/" + name;
+    const cv::Mat raw = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(raw.type(), CV_16UC1);
+    const cv::Mat depth = ReadBopDepth(depth_path, kDepthScale);
+    ASSERT_EQ(depth.type(), CV_32FC1);
+    ASSERT_EQ(depth.size(), im.depth.size());
+    int checked = 0;
+    for (int r = 0; r < depth.rows; ++r)
+      for (int c = 0; c < depth.cols; ++c) {
+        const float in = im.depth.at<float>(r, c);
+        const float out = depth.at<float>(r, c);
+        if (std::isfinite(in) && in > 0.0f && in * 1000.0 / kDepthScale < 65535.0) {
+          EXPECT_LE(std::abs(out - in) * 1000.0, kDepthScale / 2 + 1e-4) << r << ", " << c;
+          ++checked;
+        } else {
+          EXPECT_EQ(out, 0.0f) << r << ", " << c;
+        }
+      }
+    EXPECT_GT(checked, depth.rows * depth.cols - 20);
+    EXPECT_EQ(raw.at<std::uint16_t>(0, 2), 0) << "7 m does not fit 16 bits at 0.1 mm and must not saturate";
+  }
+}
+
+TEST(BopSceneWriter, BoxCornersBehindTheCameraAreNull) {
+  const std::string root = TempDir("bop_behind");
+  BopSceneWriterOptions options;
+  options.scene_dir = root + "/000000";
+  options.write_rgb = options.write_depth = options.write_masks = false;
+  BopSceneWriter writer(options);
+  DatasetImage im;
+  im.intrinsics = TestIntrinsics();
+  ObjectLabel o;
+  o.obj_id = 4;
+  o.X_camera_object.translation() = Eigen::Vector3d(0, 0, 0.1);
+  o.box3d_size = Eigen::Vector3d(0.1, 0.1, 0.4);  // z from -0.1 to 0.3 in the camera frame
+  im.objects.push_back(o);
+  writer.Add(im);
+  writer.Finish();
+  EXPECT_EQ(FilesUnder(options.scene_dir), (std::set<std::string>{"scene_camera.json", "scene_gt.json",
+                                                                   "scene_gt_info.json", "scene_gt_3d_boxes.json"}));
+  const BopScene scene = ReadBopScene(options.scene_dir);
+  const json& corners = scene.gt_3d_boxes.at(0).at(0).at("corners_2d");
+  for (int k = 0; k < 8; ++k) EXPECT_EQ(corners[k].is_null(), (k & 1) == 0) << "corner " << k;
+  // No masks and no boxes given: BOP's "no box".
+  EXPECT_EQ(JsonBox(scene.gt_info.at(0).at(0).at("bbox_obj")), (std::array<int, 4>{-1, -1, -1, -1}));
+  EXPECT_EQ(JsonBox(scene.gt_info.at(0).at(0).at("bbox_visib")), (std::array<int, 4>{-1, -1, -1, -1}));
+}
+
+TEST(BopSceneWriter, RejectsInconsistentImagesWithoutRecordingThem) {
+  const std::string root = TempDir("bop_reject");
+  BopSceneWriterOptions options;
+  options.scene_dir = root + "/000000";
+  BopSceneWriter writer(options);
+  std::vector<DatasetImage> images = SyntheticScene();
+
+  DatasetImage wrong_depth = images[0];
+  wrong_depth.depth = cv::Mat::zeros(wrong_depth.intrinsics.height, wrong_depth.intrinsics.width + 1, CV_32FC1);
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(wrong_depth); }, "depth");
+  DatasetImage depth_in_mm = images[0];
+  depth_in_mm.depth.convertTo(depth_in_mm.depth, CV_16UC1, 1000.0);
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(depth_in_mm); }, "depth");
+  DatasetImage wrong_mask = images[0];
+  wrong_mask.objects[1].mask_visib = cv::Mat::zeros(10, 10, CV_8UC1);
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(wrong_mask); }, "objects[1].mask_visib");
+  DatasetImage zero_id = images[0];
+  zero_id.objects[0].obj_id = 0;
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(zero_id); }, "obj_id");
+  DatasetImage nan_pose = images[0];
+  nan_pose.objects[0].X_camera_object.translation().x() = std::nan("");
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(nan_pose); }, "not finite");
+  DatasetImage scaled = images[0];
+  scaled.X_camera_world.linear() *= 2.0;
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(scaled); }, "orthonormal");
+
+  writer.Add(images[0]);  // none of the rejected ones took im_id 0
+  ExpectThrowContaining<std::invalid_argument>([&] { writer.Add(images[0]); }, "duplicate im_id");
+  writer.Finish();
+  EXPECT_EQ(ReadBopScene(options.scene_dir).gt.size(), 1u);
+  EXPECT_THROW(writer.Add(images[1]), std::logic_error);
+  EXPECT_THROW(writer.Finish(), std::logic_error);
+}
+
+TEST(BopSceneWriter, LeavesNothingWhenNotFinished) {
+  const std::string root = TempDir("bop_unfinished");
+  const std::string scene_dir = root + "/000002";
+  {
+    BopSceneWriterOptions options;
+    options.scene_dir = scene_dir + "/";  // a trailing separator names the same folder
+    BopSceneWriter writer(options);
+    writer.Add(SyntheticScene()[0]);
+    EXPECT_TRUE(fs::exists(scene_dir + ".tmp/rgb/000000.png"));
+  }
+  EXPECT_FALSE(fs::exists(scene_dir));
+  EXPECT_FALSE(fs::exists(scene_dir + ".tmp"));
+}
+
+TEST(BopSceneWriter, RefusesToOverwriteAScene) {
+  const std::string root = TempDir("bop_existing");
+  fs::create_directories(root + "/000000");
+  WriteFile(root + "/000000/scene_gt.json", "{}");
+  BopSceneWriterOptions options;
+  options.scene_dir = root + "/000000";
+  ExpectThrowContaining<std::runtime_error>([&] { BopSceneWriter w(options); }, options.scene_dir);
+  EXPECT_EQ(ReadFile(root + "/000000/scene_gt.json"), "{}");
+  // An empty folder is no scene: it is replaced.
+  fs::create_directories(root + "/000001");
+  options.scene_dir = root + "/000001";
+  BopSceneWriter writer(options);
+  writer.Add(SyntheticScene()[1]);
+  writer.Finish();
+  EXPECT_TRUE(fs::exists(root + "/000001/rgb/000003.png"));
+}
+
+TEST(DatasetExport, UnwritablePathsThrowNamingThePath) {
+  // Under a regular file nothing can be created, whoever runs the test (root included).
+  const std::string root = TempDir("unwritable");
+  const std::string file = root + "/not_a_folder";
+  WriteFile(file, "x");
+  const std::string bad = file + "/sub/out.json";
+
+  BopSceneWriterOptions options;
+  options.scene_dir = file + "/train/000000";
+  ExpectThrowContaining<std::runtime_error>([&] { BopSceneWriter w(options); }, file + "/train/000000");
+  ExpectThrowContaining<std::runtime_error>([&] { WriteBopCameraJson(bad, TestIntrinsics(), 1.0); }, bad);
+  ExpectThrowContaining<std::runtime_error>([&] { WriteBopModelsInfo(bad, {}); }, bad);
+  CocoWriter coco;
+  ExpectThrowContaining<std::runtime_error>([&] { coco.Write(bad); }, bad);
+  ExpectThrowContaining<std::runtime_error>([&] { WriteYoloLabels(bad, 10, 10, {}); }, bad);
+  ExpectThrowContaining<std::runtime_error>([&] { WriteYoloDataYaml(bad, "/d", "train.txt", "val.txt", {"a"}); },
+                                            bad);
+  EXPECT_EQ(FilesUnder(root), (std::set<std::string>{"not_a_folder"}));
+}
+
+TEST(ReadBopScene, NamesTheMissingOrMalformedFile) {
+  const std::string dir = TempDir("read_bad");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopScene(dir); }, dir + "/scene_camera.json");
+  WriteFile(dir + "/scene_camera.json", "{\"0\": {}}");
+  WriteFile(dir + "/scene_gt.json", "{\"0\": [}");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopScene(dir); }, dir + "/scene_gt.json");
+  WriteFile(dir + "/scene_gt.json", "{\"zero\": []}");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopScene(dir); }, "zero");
+  WriteFile(dir + "/scene_gt.json", "{\"0\": []}");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopScene(dir); }, dir + "/scene_gt_info.json");
+  WriteFile(dir + "/scene_gt_info.json", "{\"0\": []}");
+  const BopScene scene = ReadBopScene(dir);  // no scene_gt_3d_boxes.json: a scene from another tool
+  EXPECT_EQ(scene.camera.size(), 1u);
+  EXPECT_TRUE(scene.gt_3d_boxes.empty());
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopDepth(dir + "/missing.png", 1.0); }, "missing.png");
+  cv::imwrite(dir + "/rgb.png", cv::Mat::zeros(4, 4, CV_8UC3));
+  ExpectThrowContaining<std::runtime_error>([&] { ReadBopDepth(dir + "/rgb.png", 1.0); }, "rgb.png");
+}
+
+TEST(BopDatasetFiles, CameraAndModelsInfoInMillimetres) {
+  const std::string dir = TempDir("bop_root");
+  WriteBopCameraJson(dir + "/camera.json", TestIntrinsics(), 0.25);
+  const json cam = json::parse(ReadFile(dir + "/camera.json"));
+  EXPECT_EQ(cam, (json{{"cx", 31.5}, {"cy", 23.25}, {"depth_scale", 0.25}, {"fx", 61.25}, {"fy", 60.75},
+                       {"height", 48}, {"width", 64}}));
+  EXPECT_TRUE(cam.at("width").is_number_integer());
+
+  WriteBopModelsInfo(dir + "/models_info.json", {{2, {-0.05, -0.1, 0.0}, {0.1, 0.2, 0.0305}, 0.2258},
+                                                 {1, {-0.01, -0.02, -0.03}, {0.02, 0.04, 0.06}, 0.0748}});
+  const json info = json::parse(ReadFile(dir + "/models_info.json"));
+  ASSERT_EQ(info.size(), 2u);
+  const json& m2 = info.at("2");
+  EXPECT_DOUBLE_EQ(m2.at("diameter").get<double>(), 225.8);
+  EXPECT_DOUBLE_EQ(m2.at("min_x").get<double>(), -50.0);
+  EXPECT_DOUBLE_EQ(m2.at("min_y").get<double>(), -100.0);
+  EXPECT_DOUBLE_EQ(m2.at("min_z").get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(m2.at("size_x").get<double>(), 100.0);
+  EXPECT_DOUBLE_EQ(m2.at("size_y").get<double>(), 200.0);
+  EXPECT_DOUBLE_EQ(m2.at("size_z").get<double>(), 30.5);
+  EXPECT_DOUBLE_EQ(info.at("1").at("size_z").get<double>(), 60.0);
+  const BopModelInfo unit{1, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), 0.17};
+  EXPECT_THROW(WriteBopModelsInfo(dir + "/m.json", {unit, unit}), std::invalid_argument);  // duplicate id
+  BopModelInfo zero_id = unit;
+  zero_id.obj_id = 0;
+  EXPECT_THROW(WriteBopModelsInfo(dir + "/m.json", {zero_id}), std::invalid_argument);
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// COCO.
+
+double Iou(const cv::Mat& a, const cv::Mat& b) {
+  return double(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
+}
+
+cv::Mat DecodeUncompressedRle(const json& rle) {
+  const int h = rle.at("size")[0].get<int>(), w = rle.at("size")[1].get<int>();
+  cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
+  long at = 0;
+  bool on = false;
+  for (const json& run : rle.at("counts")) {
+    for (long k = 0; k < run.get<long>(); ++k, ++at)
+      if (on) mask.at<uchar>(static_cast<int>(at % h), static_cast<int>(at / h)) = 255;
+    on = !on;
+  }
+  EXPECT_EQ(at, long(h) * w);
+  return mask;
+}
+
+TEST(CocoWriter, AnnotationsMatchTheirMasks) {
+  const int W = 80, H = 60;
+  std::vector<cv::Mat> masks;
+  cv::Mat disc = cv::Mat::zeros(H, W, CV_8UC1);
+  cv::circle(disc, {20, 25}, 14, 255, cv::FILLED);
+  masks.push_back(disc);
+  cv::Mat ell = cv::Mat::zeros(H, W, CV_8UC1);  // an L: a concave outline
+  cv::rectangle(ell, cv::Rect(40, 5, 8, 40), 255, cv::FILLED);
+  cv::rectangle(ell, cv::Rect(40, 37, 30, 8), 255, cv::FILLED);
+  masks.push_back(ell);
+  cv::Mat two = cv::Mat::zeros(H, W, CV_8UC1);  // two blobs: two polygons
+  cv::rectangle(two, cv::Rect(2, 48, 10, 10), 1, cv::FILLED);  // nonzero, not only 255
+  cv::ellipse(two, {50, 52}, {12, 5}, 20.0, 0.0, 360.0, 1, cv::FILLED);
+  masks.push_back(two);
+  cv::Mat line = cv::Mat::zeros(H, W, CV_8UC1);  // one pixel thin: no polygon, RLE instead
+  cv::line(line, {70, 2}, {78, 2}, 255);
+  masks.push_back(line);
+
+  CocoWriter coco;
+  coco.AddCategory(1, "usb_c");
+  coco.AddCategory(7, "rj45", "plug");
+  EXPECT_THROW(coco.AddCategory(7, "again"), std::invalid_argument);
+  const int im1 = coco.AddImage("rgb/000000.png", W, H);
+  const int im2 = coco.AddImage("rgb/000001.png", W, H);
+  EXPECT_EQ(im1, 1);
+  EXPECT_EQ(im2, 2);
+  coco.AddAnnotation(im1, 1, masks[0]);
+  coco.AddAnnotation(im1, 7, masks[1]);
+  coco.AddAnnotation(im2, 1, masks[2]);
+  coco.AddAnnotation(im2, 7, masks[3]);
+  const std::array<double, 4> given{38.5, 4.0, 33.0, 42.0};
+  coco.AddAnnotation(im2, 7, masks[1], given);
+  EXPECT_THROW(coco.AddAnnotation(3, 1, masks[0]), std::invalid_argument);
+  EXPECT_THROW(coco.AddAnnotation(im1, 2, masks[0]), std::invalid_argument);
+  EXPECT_THROW(coco.AddAnnotation(im1, 1, cv::Mat::zeros(H, W, CV_8UC1)), std::invalid_argument);
+  EXPECT_THROW(coco.AddAnnotation(im1, 1, cv::Mat::zeros(H, W + 1, CV_8UC1)), std::invalid_argument);
+
+  const std::string path = TempDir("coco") + "/annotations.json";
+  coco.Write(path);
+  const json j = json::parse(ReadFile(path));
+  for (const char* key : {"info", "licenses", "images", "annotations", "categories"})
+    EXPECT_TRUE(j.contains(key)) << key;
+
+  std::set<int> image_ids, category_ids, annotation_ids;
+  for (const json& im : j.at("images")) {
+    EXPECT_TRUE(image_ids.insert(im.at("id").get<int>()).second);
+    EXPECT_EQ(im.at("width").get<int>(), W);
+    EXPECT_EQ(im.at("height").get<int>(), H);
+  }
+  EXPECT_EQ(j.at("images")[1].at("file_name").get<std::string>(), "rgb/000001.png");
+  for (const json& c : j.at("categories")) EXPECT_TRUE(category_ids.insert(c.at("id").get<int>()).second);
+  EXPECT_EQ(j.at("categories")[1].at("supercategory").get<std::string>(), "plug");
+  EXPECT_EQ(j.at("categories")[0].at("supercategory").get<std::string>(), "connector");
+
+  const json& anns = j.at("annotations");
+  ASSERT_EQ(anns.size(), 5u);
+  for (std::size_t i = 0; i < anns.size(); ++i) {
+    SCOPED_TRACE("annotation " + std::to_string(i));
+    const json& a = anns[i];
+    EXPECT_TRUE(annotation_ids.insert(a.at("id").get<int>()).second);
+    EXPECT_TRUE(image_ids.count(a.at("image_id").get<int>()));
+    EXPECT_TRUE(category_ids.count(a.at("category_id").get<int>()));
+    EXPECT_EQ(a.at("iscrowd").get<int>(), 0);
+    const cv::Mat mask = masks[i < 4 ? i : 1] != 0;
+    EXPECT_DOUBLE_EQ(a.at("area").get<double>(), cv::countNonZero(mask));
+    ASSERT_EQ(a.at("bbox").size(), 4u);
+    for (const json& v : a.at("bbox")) EXPECT_TRUE(v.is_number_float());
+    const std::vector<double> bbox = a.at("bbox").get<std::vector<double>>();
+    if (i == 4) {
+      EXPECT_EQ(bbox, std::vector<double>(given.begin(), given.end()));
+    } else {
+      const std::array<int, 4> e = ExtremesBox(mask);
+      EXPECT_EQ(bbox, (std::vector<double>{double(e[0]), double(e[1]), double(e[2]), double(e[3])}));
+    }
+
+    const json& seg = a.at("segmentation");
+    cv::Mat raster;
+    if (i == 3) {
+      ASSERT_TRUE(seg.is_object()) << "a one-pixel line has no polygon: RLE";
+      EXPECT_EQ(seg.at("size"), (json{H, W}));
+      raster = DecodeUncompressedRle(seg);
+      EXPECT_EQ(cv::countNonZero(raster != mask), 0);
+      continue;
+    }
+    ASSERT_TRUE(seg.is_array());
+    EXPECT_EQ(seg.size(), i == 2 ? 2u : 1u);
+    std::vector<std::vector<cv::Point>> polygons;
+    for (const json& poly : seg) {
+      ASSERT_EQ(poly.size() % 2, 0u);
+      ASSERT_GE(poly.size(), 6u);
+      std::vector<cv::Point> pts;
+      for (std::size_t k = 0; k < poly.size(); k += 2)
+        pts.emplace_back(cvRound(poly[k].get<double>()), cvRound(poly[k + 1].get<double>()));
+      polygons.push_back(pts);
+    }
+    raster = cv::Mat::zeros(H, W, CV_8UC1);
+    cv::fillPoly(raster, polygons, 255);
+    EXPECT_GT(Iou(raster, mask), 0.9);
+  }
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// YOLO.
+
+TEST(Yolo, LabelsRoundTripInTheUltralyticsLineFormat) {
+  const std::string dir = TempDir("yolo");
+  const int W = 640, H = 480;
+  const std::vector<YoloBox> boxes = {{0, 10.0, 20.0, 100.0, 50.0}, {3, 600.5, 0.25, 39.5, 479.75}, {1, 0, 0, W, H}};
+  WriteYoloLabels(dir + "/a.txt", W, H, boxes);
+  const std::string text = ReadFile(dir + "/a.txt");
+  const std::regex line(R"(\d+ [01]\.\d{6} [01]\.\d{6} [01]\.\d{6} [01]\.\d{6})");
+  std::istringstream lines(text);
+  int n = 0;
+  for (std::string l; std::getline(lines, l); ++n) EXPECT_TRUE(std::regex_match(l, line)) << l;
+  EXPECT_EQ(n, 3);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "0 0.093750 0.093750 0.156250 0.104167");
+
+  const std::vector<YoloBox> back = ReadYoloLabels(dir + "/a.txt", W, H);
+  ASSERT_EQ(back.size(), boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_EQ(back[i].class_index, boxes[i].class_index);
+    // 6 decimals of the normalised value: half a millionth of the image size.
+    EXPECT_NEAR(back[i].x, boxes[i].x, 1e-6 * W) << i;
+    EXPECT_NEAR(back[i].y, boxes[i].y, 1e-6 * H) << i;
+    EXPECT_NEAR(back[i].w, boxes[i].w, 1e-6 * W) << i;
+    EXPECT_NEAR(back[i].h, boxes[i].h, 1e-6 * H) << i;
+  }
+
+  // A truncated object's box is clipped to the image; one wholly outside is dropped; none: empty file.
+  WriteYoloLabels(dir + "/b.txt", W, H, {{2, -20.0, 400.0, 60.0, 200.0}, {2, 700.0, 10.0, 5.0, 5.0}});
+  const std::vector<YoloBox> clipped = ReadYoloLabels(dir + "/b.txt", W, H);
+  ASSERT_EQ(clipped.size(), 1u);
+  EXPECT_NEAR(clipped[0].x, 0.0, 1e-3);
+  EXPECT_NEAR(clipped[0].y, 400.0, 1e-3);
+  EXPECT_NEAR(clipped[0].w, 40.0, 1e-3);
+  EXPECT_NEAR(clipped[0].h, 80.0, 1e-3);
+  WriteYoloLabels(dir + "/c.txt", W, H, {});
+  EXPECT_EQ(ReadFile(dir + "/c.txt"), "");
+  EXPECT_THROW(WriteYoloLabels(dir + "/d.txt", W, H, {{-1, 0, 0, 1, 1}}), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir + "/d.txt"));
+
+  WriteFile(dir + "/bad.txt", "0 0.5 0.5 0.1 0.1\n1 0.5 0.5 0.1\n");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadYoloLabels(dir + "/bad.txt", W, H); }, "bad.txt' line 2");
+  WriteFile(dir + "/bad2.txt", "x 0.5 0.5 0.1 0.1\n");
+  ExpectThrowContaining<std::runtime_error>([&] { ReadYoloLabels(dir + "/bad2.txt", W, H); }, "line 1");
+}
+
+TEST(Yolo, DataYaml) {
+  const std::string dir = TempDir("yolo_yaml");
+  WriteYoloDataYaml(dir + "/data.yaml", "/data/connectors", "train.txt", "val.txt", {"usb_c", "rj45: \"shielded\""});
+  EXPECT_EQ(ReadFile(dir + "/data.yaml"),
+            "# YOLO dataset (Ultralytics data.yaml); class indices are the label files' first column.\n"
+            "path: \"/data/connectors\"\n"
+            "train: \"train.txt\"\n"
+            "val: \"val.txt\"\n"
+            "nc: 2\n"
+            "names:\n"
+            "  0: \"usb_c\"\n"
+            "  1: \"rj45: \\\"shielded\\\"\"\n");
+  EXPECT_THROW(WriteYoloDataYaml(dir + "/e.yaml", "/d", "t", "v", {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace scenarios
