@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 namespace sim {
 
@@ -121,6 +123,101 @@ std::vector<SurfaceSample> InstanceGeometry::SampleSurface(double spacing_m) con
     }
   }
   return out;
+}
+
+namespace {
+
+// A surface of revolution about the geom's z axis: `profile` is (radius, z) from the bottom pole to the top
+// pole (radius 0 at both ends, > 0 between), each inner point a ring of `segments` vertices.
+void AppendRevolved(const std::vector<std::pair<double, double>>& profile, int segments,
+                    const Eigen::Isometry3d& X_body_geom, TriangleMesh* mesh) {
+  const int first = static_cast<int>(mesh->vertices.size());
+  const int rings = static_cast<int>(profile.size()) - 2;
+  mesh->vertices.push_back(X_body_geom * Eigen::Vector3d(0, 0, profile.front().second));
+  for (int i = 0; i < rings; ++i) {
+    const auto [rho, z] = profile[i + 1];
+    for (int k = 0; k < segments; ++k) {
+      const double phi = 2 * M_PI * k / segments;
+      mesh->vertices.push_back(X_body_geom * Eigen::Vector3d(rho * std::cos(phi), rho * std::sin(phi), z));
+    }
+  }
+  mesh->vertices.push_back(X_body_geom * Eigen::Vector3d(0, 0, profile.back().second));
+  const int bottom = first, top = first + 1 + rings * segments;
+  auto ring = [&](int i, int k) { return first + 1 + i * segments + (k % segments); };
+  for (int k = 0; k < segments; ++k) {
+    mesh->triangles.push_back({bottom, ring(0, k + 1), ring(0, k)});  // seen from below: clockwise in phi
+    for (int i = 0; i + 1 < rings; ++i) {
+      mesh->triangles.push_back({ring(i, k), ring(i, k + 1), ring(i + 1, k + 1)});
+      mesh->triangles.push_back({ring(i, k), ring(i + 1, k + 1), ring(i + 1, k)});
+    }
+    mesh->triangles.push_back({top, ring(rings - 1, k), ring(rings - 1, k + 1)});
+  }
+}
+
+}  // namespace
+
+TriangleMesh InstanceGeometry::Mesh(int segments) const {
+  if (segments < 8 || segments % 4 != 0)
+    throw std::invalid_argument("InstanceGeometry::Mesh: segments must be a multiple of 4 and >= 8, got " +
+                                std::to_string(segments));
+  TriangleMesh mesh;
+  for (const Primitive& q : primitives_) {
+    const int first = static_cast<int>(mesh.vertices.size());
+    switch (q.type) {
+      case mjGEOM_BOX: {
+        // Corner i has x, y, z at the + side where bit 0, 1, 2 is set; two triangles per face.
+        for (int i = 0; i < 8; ++i) {
+          const Eigen::Vector3d c((i & 1 ? 1 : -1) * q.size.x(), (i & 2 ? 1 : -1) * q.size.y(),
+                                  (i & 4 ? 1 : -1) * q.size.z());
+          mesh.vertices.push_back(q.X_body_geom * c);
+        }
+        static constexpr int kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                             {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};  // -x +x -y +y -z +z
+        for (const auto& f : kFaces) {
+          mesh.triangles.push_back({first + f[0], first + f[1], first + f[2]});
+          mesh.triangles.push_back({first + f[0], first + f[2], first + f[3]});
+        }
+        break;
+      }
+      case mjGEOM_CYLINDER: {
+        const double r = q.size[0], h = q.size[1];
+        AppendRevolved({{0, -h}, {r, -h}, {r, h}, {0, h}}, segments, q.X_body_geom, &mesh);
+        break;
+      }
+      default: {  // sphere, capsule: hemispheres at z = -h and +h (h = 0: a sphere)
+        const double r = q.size[0], h = q.type == mjGEOM_SPHERE ? 0.0 : q.size[1];
+        // Latitudes from the south pole to the north pole in segments / 2 equal steps; the equator (j = steps / 2)
+        // is one ring per hemisphere, joined by the cylinder between them.
+        const int steps = segments / 2;
+        std::vector<std::pair<double, double>> profile{{0.0, -h - r}};
+        for (int j = 1; j < steps; ++j) {
+          const double lat = M_PI * (j - steps / 2) / steps;
+          const double rho = r * std::cos(lat), z = r * std::sin(lat);
+          if (j <= steps / 2) profile.emplace_back(rho, z - h);
+          if (j >= steps / 2 && (j > steps / 2 || h > 0)) profile.emplace_back(rho, z + h);
+        }
+        profile.emplace_back(0.0, h + r);
+        AppendRevolved(profile, segments, q.X_body_geom, &mesh);
+        break;
+      }
+    }
+  }
+  // Angle-weighted vertex normals (Thuermer and Wuethrich 1998): a box corner gets the diagonal, whatever the
+  // split of its faces into triangles.
+  mesh.normals.assign(mesh.vertices.size(), Eigen::Vector3d::Zero());
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const Eigen::Vector3d& b = mesh.vertices[t[1]];
+    const Eigen::Vector3d& c = mesh.vertices[t[2]];
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    const Eigen::Vector3d* p[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d u = (*p[(k + 1) % 3] - *p[k]).normalized(), v = (*p[(k + 2) % 3] - *p[k]).normalized();
+      mesh.normals[t[k]] += std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * n;
+    }
+  }
+  for (auto& n : mesh.normals) n.normalize();
+  return mesh;
 }
 
 }  // namespace sim

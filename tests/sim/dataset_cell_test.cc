@@ -1,10 +1,13 @@
 // The dataset cell as the composer builds it: the UR5 model's forward kinematics equals control/'s DH
 // kinematics (so kinematic labels mean what they say), the eye-in-hand camera sits at the model's hand-eye
 // transform, the simulated arm tracks a planned move and settles at its end, and the part's ground-truth
-// geometry matches its MJCF.
+// geometry (and its triangle mesh, the exact model of the BOP export) matches its MJCF.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <random>
+#include <utility>
 
 #include "control/joint_move.h"
 #include "control/ur5_kinematics.h"
@@ -16,6 +19,7 @@
 
 namespace {
 
+using sim_test::ScratchDir;
 using sim_test::SourcePath;
 
 sim::SceneSpec CellSpec() {
@@ -115,6 +119,93 @@ TEST(DatasetCell, PartGeometryMatchesItsModel) {
   const auto samples = g.SampleSurface(0.001);
   ASSERT_GT(samples.size(), 1000u);
   for (const auto& s : samples) EXPECT_LT(std::abs(g.SignedDistance(s.point)), 1.1e-4);  // kept unless buried deeper than 0.1 mm
+}
+
+// One primitive of each kind, offset and turned, so that the mesh's frames and windings are all exercised.
+constexpr char kPrimitivesModel[] = R"(
+<mujoco model="primitives">
+  <worldbody>
+    <body name="primitives" pos="0 0 0">
+      <geom name="box" type="box" size="0.01 0.02 0.03" pos="0.001 0.002 0.003" euler="10 20 30"/>
+      <geom name="cylinder" type="cylinder" size="0.005 0.004" pos="0.03 0 0" euler="90 0 0"/>
+      <geom name="sphere" type="sphere" size="0.006" pos="-0.03 0 0"/>
+      <geom name="capsule" type="capsule" size="0.003 0.007" pos="0 0.04 0" euler="0 90 0"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+double SignedVolume(const sim::TriangleMesh& m, size_t t0, size_t t1) {
+  double v = 0;
+  for (size_t t = t0; t < t1; ++t) {
+    const auto& f = m.triangles[t];
+    v += m.vertices[f[0]].dot(m.vertices[f[1]].cross(m.vertices[f[2]])) / 6;
+  }
+  return v;
+}
+
+TEST(DatasetCell, PartMeshIsItsPrimitivesClosedAndWoundOutwards) {
+  ScratchDir dir;
+  sim::SceneSpec spec;
+  spec.scene_file = dir.Write("scene.xml", "<mujoco model=\"empty\"><worldbody/></mujoco>");
+  spec.static_objects.push_back({"part", dir.Write("primitives.xml", kPrimitivesModel)});
+  sim::World w(spec);
+  const sim::InstanceGeometry g(w, "part");
+  const int n = 64;
+  const sim::TriangleMesh m = g.Mesh(n);
+  // Box 8 / 12; cylinder 2 rings + 2 poles, 4n triangles; sphere n/2 - 1 rings; capsule n/2 rings (the equator
+  // twice), each ring 2n triangles but the poles' n.
+  const size_t rings_sphere = n / 2 - 1, rings_capsule = n / 2;
+  ASSERT_EQ(m.vertices.size(), 8 + (2 * n + 2) + (rings_sphere * n + 2) + (rings_capsule * n + 2));
+  ASSERT_EQ(m.triangles.size(), 12 + 4 * n + 2 * n * rings_sphere + 2 * n * rings_capsule);
+  ASSERT_EQ(m.normals.size(), m.vertices.size());
+
+  // Closed and consistently wound: every directed edge has its reverse exactly once.
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+  for (const auto& [e, count] : edges) {
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(edges.count({e.second, e.first}), 1u);
+  }
+  // Outwards: each primitive's signed volume is its (inscribed) volume, positive.
+  const double r_cyl = 0.005, h_cyl = 0.008, r_sph = 0.006, r_cap = 0.003, h_cap = 0.014;
+  const double polygon = 0.5 * n * std::sin(2 * M_PI / n);  // area of the n-gon in a unit circle
+  EXPECT_NEAR(SignedVolume(m, 0, 12), 0.02 * 0.04 * 0.06, 1e-15);
+  EXPECT_NEAR(SignedVolume(m, 12, 12 + 4 * n), polygon * r_cyl * r_cyl * h_cyl, 1e-15);
+  const double sphere = SignedVolume(m, 12 + 4 * n, 12 + 4 * n + 2 * n * rings_sphere);
+  EXPECT_GT(sphere, 0.99 * 4.0 / 3 * M_PI * std::pow(r_sph, 3));
+  EXPECT_LT(sphere, 4.0 / 3 * M_PI * std::pow(r_sph, 3));
+  const double capsule = SignedVolume(m, 12 + 4 * n + 2 * n * rings_sphere, m.triangles.size());
+  const double capsule_true = 4.0 / 3 * M_PI * std::pow(r_cap, 3) + M_PI * r_cap * r_cap * h_cap;
+  EXPECT_GT(capsule, 0.99 * capsule_true);
+  EXPECT_LT(capsule, capsule_true);
+
+  // Every vertex on the union's surface or inside it (buried in another primitive); none outside. The mesh
+  // reaches the bounds: each primitive's axis is along a body axis but the box's, whose corners define its own.
+  Eigen::AlignedBox3d mesh_bounds;
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    EXPECT_LT(g.SignedDistance(m.vertices[i]), 1e-12) << i;
+    EXPECT_NEAR(m.normals[i].norm(), 1.0, 1e-12);
+    mesh_bounds.extend(m.vertices[i]);
+  }
+  EXPECT_LT((mesh_bounds.min() - g.bounds().min()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((mesh_bounds.max() - g.bounds().max()).cwiseAbs().maxCoeff(), 1e-12);
+  // A box corner's normal is the mean of its three faces' normals, whatever the split of the faces into
+  // triangles: (-1, -1, -1) / sqrt(3) in the box's frame for corner 0, whose edges run along the box's axes.
+  const Eigen::Vector3d ex = (m.vertices[1] - m.vertices[0]).normalized();
+  const Eigen::Vector3d ey = (m.vertices[2] - m.vertices[0]).normalized();
+  const Eigen::Vector3d ez = (m.vertices[4] - m.vertices[0]).normalized();
+  EXPECT_LT((m.normals[0] + (ex + ey + ez) / std::sqrt(3.0)).norm(), 1e-12);
+
+  // The cylinder: ring vertices at both ends are opposite each other across its axis: diameter sqrt(h^2 + d^2).
+  double farthest = 0;
+  for (size_t i = 8; i < 8 + 2 * n + 2; ++i)
+    for (size_t j = i + 1; j < 8 + 2 * n + 2; ++j)
+      farthest = std::max(farthest, (m.vertices[i] - m.vertices[j]).norm());
+  EXPECT_NEAR(farthest, std::hypot(h_cyl, 2 * r_cyl), 1e-15);
+
+  EXPECT_THROW(g.Mesh(6), std::invalid_argument);
+  EXPECT_THROW(g.Mesh(10), std::invalid_argument);
 }
 
 }  // namespace
