@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -439,6 +441,113 @@ void WriteBopModelsInfo(const std::string& path, const std::vector<BopModelInfo>
                            {"size_z", 1000.0 * m.size_m.z()}};
   }
   WriteFileAtomically(path, DumpById(by_id));
+}
+
+BopModelMesh BoxModelMesh(const Eigen::Vector3d& size_m) {
+  for (int k = 0; k < 3; ++k) {
+    RequireFinite(size_m[k], "BoxModelMesh size");
+    if (size_m[k] < 0.0) throw std::invalid_argument("BoxModelMesh: size must be >= 0");
+  }
+  BopModelMesh mesh;
+  // Corner i has x, y, z on the + side where bit 0, 1, 2 is set; two triangles per face, wound outwards.
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    mesh.vertices.push_back(0.5 * sign.cwiseProduct(size_m));
+    mesh.normals.push_back(sign / std::sqrt(3.0));
+  }
+  static constexpr int kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};  // -x +x -y +y -z +z
+  for (const auto& f : kFaces) {
+    mesh.triangles.push_back({f[0], f[1], f[2]});
+    mesh.triangles.push_back({f[0], f[2], f[3]});
+  }
+  return mesh;
+}
+
+BopModelInfo BopModelInfoOfMesh(int obj_id, const BopModelMesh& mesh) {
+  if (mesh.vertices.empty())
+    throw std::invalid_argument("model " + std::to_string(obj_id) + ": the mesh has no vertices");
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  double diameter_sq = 0.0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& p = mesh.vertices[i];
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    for (std::size_t j = i + 1; j < mesh.vertices.size(); ++j)
+      diameter_sq = std::max(diameter_sq, (p - mesh.vertices[j]).squaredNorm());
+  }
+  return {obj_id, lo, hi - lo, std::sqrt(diameter_sq)};
+}
+
+namespace {
+
+void CheckMesh(const BopModelMesh& mesh, const std::string& what) {
+  if (mesh.vertices.empty()) throw std::invalid_argument(what + ": the mesh has no vertices");
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.vertices.size())
+    throw std::invalid_argument(what + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                                std::to_string(mesh.vertices.size()) + " vertices (give one each, or none)");
+  for (const auto* points : {&mesh.vertices, &mesh.normals})
+    for (const Eigen::Vector3d& p : *points)
+      for (int k = 0; k < 3; ++k) RequireFinite(p[k], what + ": a vertex or normal");
+  for (const Eigen::Vector3d& p : mesh.vertices)
+    if (1000.0 * p.cwiseAbs().maxCoeff() > std::numeric_limits<float>::max())
+      throw std::invalid_argument(what + ": a vertex is too far out for a float in mm");
+  const int n = static_cast<int>(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int v : mesh.triangles[t])
+      if (v < 0 || v >= n)
+        throw std::invalid_argument(what + ": triangle " + std::to_string(t) + " has vertex index " +
+                                    std::to_string(v) + ", outside [0, " + std::to_string(n) + ")");
+}
+
+// The shortest decimal text that reads back as the same float; locale independent.
+std::string ShortestFloat(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v) + 0.0f);  // + 0: no "-0"
+  return std::string(buf, r.ptr);
+}
+
+std::string ModelPlyName(int obj_id) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "obj_%06d.ply", obj_id);
+  return buf;
+}
+
+}  // namespace
+
+void WriteBopModelPly(const std::string& path, const BopModelMesh& mesh) {
+  CheckMesh(mesh, "'" + path + "'");
+  const bool normals = !mesh.normals.empty();
+  std::string out = "ply\nformat ascii 1.0\ncomment object model in millimetres (BOP)\n";
+  out += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
+  out += "property float x\nproperty float y\nproperty float z\n";
+  if (normals) out += "property float nx\nproperty float ny\nproperty float nz\n";
+  out += "element face " + std::to_string(mesh.triangles.size()) + "\n";
+  out += "property list uchar int vertex_indices\nend_header\n";
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out += (k ? " " : "") + ShortestFloat(1000.0 * mesh.vertices[i][k]);
+    for (int k = 0; normals && k < 3; ++k) out += " " + ShortestFloat(mesh.normals[i][k]);
+    out += "\n";
+  }
+  for (const auto& t : mesh.triangles)
+    out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  WriteFileAtomically(path, out);
+}
+
+void WriteBopModels(const std::string& dataset_root, const std::vector<BopModel>& models) {
+  const fs::path dir = fs::path(dataset_root) / "models";
+  std::vector<BopModelInfo> infos;
+  std::set<int> ids;
+  for (const BopModel& m : models) {
+    const std::string what = "'" + (dir / ModelPlyName(m.obj_id)).string() + "'";
+    if (m.obj_id < 1) throw std::invalid_argument(what + ": obj_id must be >= 1 (BOP ids are 1-based)");
+    if (!ids.insert(m.obj_id).second) throw std::invalid_argument(what + ": duplicate obj_id");
+    CheckMesh(m.mesh, what);
+    infos.push_back(BopModelInfoOfMesh(m.obj_id, m.mesh));
+  }
+  MakeDirectories(dir);
+  for (const BopModel& m : models) WriteBopModelPly((dir / ModelPlyName(m.obj_id)).string(), m.mesh);
+  WriteBopModelsInfo((dir / "models_info.json").string(), infos);
 }
 
 BopScene ReadBopScene(const std::string& scene_dir) {

@@ -357,7 +357,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
   try {
     for (const auto& d : {bop, gt, yolo / "labels", yolo / "images", clouds, root / "coco"}) fs::create_directories(d);
     CocoWriter coco;
-    std::vector<BopModelInfo> infos_auto, infos_gt;
+    std::vector<BopModel> models_auto, models_gt;
     std::vector<std::string> yolo_names;
     for (const auto& p : config_.parts) yolo_names.push_back(Upper(p));
     for (size_t k = 0; k < config_.parts.size(); ++k) coco.AddCategory(static_cast<int>(k) + 1, Upper(config_.parts[k]));
@@ -562,8 +562,18 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         WriteBopCameraJson((gt / "camera.json").string(), views.front().capture.intrinsics, 0.1);
         camera_written = true;
       }
-      if (box.ok) infos_auto.push_back({part.obj_id, -box.size_m / 2, box.size_m, box.size_m.norm()});
-      infos_gt.push_back({part.obj_id, -size_true / 2, size_true, size_true.norm()});
+      // Object models in the labels' object frame: what the automatic pipeline knows (its refined 3D box,
+      // centred) and the part's exact shape, moved from the body frame to its geometric centre.
+      if (box.ok) models_auto.push_back({part.obj_id, BoxModelMesh(box.size_m)});
+      {
+        const sim::TriangleMesh exact = part.geometry->Mesh();
+        const Eigen::Isometry3d X_gc_body = X_body_gc.inverse();
+        BopModel m{part.obj_id, {}};
+        for (const auto& p : exact.vertices) m.mesh.vertices.push_back(X_gc_body * p);
+        for (const auto& n : exact.normals) m.mesh.normals.push_back(X_gc_body.linear() * n);
+        m.mesh.triangles = exact.triangles;
+        models_gt.push_back(std::move(m));
+      }
 
       // Thumbnails: the front view of the first parts and this part's worst image.
       for (const auto& v : views) {
@@ -598,8 +608,8 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         progress(s.str());
       }
     }
-    WriteBopModelsInfo((bop / "models_info.json").string(), infos_auto);
-    WriteBopModelsInfo((gt / "models_info.json").string(), infos_gt);
+    WriteBopModels(bop.string(), models_auto);
+    WriteBopModels(gt.string(), models_gt);
     coco.Write((root / "coco" / "annotations.json").string());
     {
       const std::string list = (yolo / "train.txt").string();

@@ -1,5 +1,6 @@
 // Tests of the dataset exporters: each output is read back the way its consumer would read it (JSON parser,
-// OpenCV's PNG reader, the YOLO line format, COCO polygons rasterised again) and compared with the input.
+// OpenCV's PNG reader, the YOLO line format, COCO polygons rasterised again, object models parsed as
+// bop_toolkit's load_ply does) and compared with the input.
 #include "scenarios/dataset_export.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -429,6 +431,8 @@ TEST(DatasetExport, UnwritablePathsThrowNamingThePath) {
   ExpectThrowContaining<std::runtime_error>([&] { BopSceneWriter w(options); }, file + "/train/000000");
   ExpectThrowContaining<std::runtime_error>([&] { WriteBopCameraJson(bad, TestIntrinsics(), 1.0); }, bad);
   ExpectThrowContaining<std::runtime_error>([&] { WriteBopModelsInfo(bad, {}); }, bad);
+  ExpectThrowContaining<std::runtime_error>(
+      [&] { WriteBopModels(file + "/sub", {{1, BoxModelMesh({0.1, 0.1, 0.1})}}); }, file + "/sub/models");
   CocoWriter coco;
   ExpectThrowContaining<std::runtime_error>([&] { coco.Write(bad); }, bad);
   ExpectThrowContaining<std::runtime_error>([&] { WriteYoloLabels(bad, 10, 10, {}); }, bad);
@@ -482,6 +486,227 @@ TEST(BopDatasetFiles, CameraAndModelsInfoInMillimetres) {
   BopModelInfo zero_id = unit;
   zero_id.obj_id = 0;
   EXPECT_THROW(WriteBopModelsInfo(dir + "/m.json", {zero_id}), std::invalid_argument);
+}
+
+// What bop_toolkit_lib/inout.py load_ply returns, parsed the way it parses: header lines by prefix ("element
+// vertex", "element face", another "element", "property" in the vertex section as (name, type), "property
+// list" in the face section with vertex_indices or vertex_index, "format", "end_header"), then one line of
+// whitespace-separated values per vertex and per face, faces triangles only. The types must be among those its
+// binary reader knows (float, double, int, uint, uchar), which the ASCII reader does not check.
+struct LoadedPly {
+  std::vector<Eigen::Vector3d> pts, normals;
+  std::vector<std::array<int, 3>> faces;
+};
+
+LoadedPly LoadPlyLikeBopToolkit(const std::string& path) {
+  const std::set<std::string> known_types = {"float", "double", "int", "uint", "uchar"};
+  std::istringstream in(ReadFile(path));
+  std::size_t n_pts = 0, n_faces = 0;
+  std::vector<std::pair<std::string, std::string>> pt_props;  // (name, type)
+  std::vector<std::string> face_props;
+  bool vertex_section = false, face_section = false, ascii = false, ended = false;
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line) && line == "ply");
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> e;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) e.push_back(w);
+    auto starts = [&](const std::string& prefix) { return line.rfind(prefix, 0) == 0; };
+    if (starts("element vertex")) {
+      n_pts = std::stoul(e.back());
+      vertex_section = true, face_section = false;
+    } else if (starts("element face")) {
+      n_faces = std::stoul(e.back());
+      vertex_section = false, face_section = true;
+    } else if (starts("element")) {
+      vertex_section = face_section = false;
+    } else if (starts("property") && vertex_section) {
+      pt_props.emplace_back(e.back(), e[e.size() - 2]);
+      EXPECT_TRUE(known_types.count(e[e.size() - 2])) << line;
+    } else if (starts("property list") && face_section) {
+      EXPECT_TRUE(e.back() == "vertex_indices" || e.back() == "vertex_index") << line;
+      EXPECT_TRUE(known_types.count(e[2]) && known_types.count(e[3])) << line;
+      face_props.push_back(e.back());
+    } else if (starts("format")) {
+      ascii = line == "format ascii 1.0";
+    } else if (starts("end_header")) {
+      ended = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(ended && ascii) << path;
+  LoadedPly ply;
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < pt_props.size(); ++i) column[pt_props[i].first] = i;
+  EXPECT_TRUE(column.count("x") && column.count("y") && column.count("z"));
+  const bool normals = column.count("nx") && column.count("ny") && column.count("nz");
+  for (std::size_t i = 0; i < n_pts && std::getline(in, line); ++i) {
+    std::vector<double> v;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) v.push_back(std::stod(w));
+    EXPECT_EQ(v.size(), pt_props.size()) << line;
+    if (v.size() != pt_props.size()) return ply;
+    ply.pts.emplace_back(v[column["x"]], v[column["y"]], v[column["z"]]);
+    if (normals) ply.normals.emplace_back(v[column["nx"]], v[column["ny"]], v[column["nz"]]);
+  }
+  EXPECT_EQ(ply.pts.size(), n_pts);
+  EXPECT_EQ(face_props.size(), n_faces > 0 ? 1u : face_props.size());
+  for (std::size_t i = 0; i < n_faces && std::getline(in, line); ++i) {
+    std::vector<int> v;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) v.push_back(std::stoi(w));
+    EXPECT_EQ(v.size(), 4u) << line;
+    EXPECT_EQ(v.empty() ? -1 : v[0], 3) << "only triangular faces are supported";
+    if (v.size() == 4) ply.faces.push_back({v[1], v[2], v[3]});
+  }
+  EXPECT_EQ(ply.faces.size(), n_faces);
+  std::string rest;
+  while (std::getline(in, line)) rest += line;
+  EXPECT_EQ(rest, "") << "data after the last face";
+  return ply;
+}
+
+// bop_toolkit misc.calc_pts_diameter, written independently of the exporter.
+double PointsDiameter(const std::vector<Eigen::Vector3d>& pts) {
+  double d = 0;
+  for (const auto& a : pts)
+    for (const auto& b : pts) d = std::max(d, (a - b).norm());
+  return d;
+}
+
+// A closed cylinder along z (rings of `n` at z = +-h/2, radius r, and the two cap centres), wound outwards.
+BopModelMesh CylinderMesh(double r, double h, int n) {
+  BopModelMesh m;
+  for (int ring = 0; ring < 2; ++ring)
+    for (int k = 0; k < n; ++k)
+      m.vertices.emplace_back(r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n), (ring ? 0.5 : -0.5) * h);
+  m.vertices.emplace_back(0, 0, -0.5 * h);
+  m.vertices.emplace_back(0, 0, 0.5 * h);
+  for (int k = 0; k < n; ++k) {
+    const int a = k, b = (k + 1) % n;
+    m.triangles.push_back({2 * n, b, a});
+    m.triangles.push_back({a, b, n + b});
+    m.triangles.push_back({a, n + b, n + a});
+    m.triangles.push_back({2 * n + 1, n + a, n + b});
+  }
+  return m;
+}
+
+// Signed volume by the divergence theorem: positive for a closed mesh wound outwards.
+double SignedVolume(const BopModelMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6;
+  return v;
+}
+
+TEST(BopModels, BoxMeshIsClosedWoundOutwardsWithCornerNormals) {
+  const Eigen::Vector3d size(0.0459, 0.0145, 0.0338);
+  const BopModelMesh box = BoxModelMesh(size);
+  ASSERT_EQ(box.vertices.size(), 8u);
+  ASSERT_EQ(box.triangles.size(), 12u);
+  ASSERT_EQ(box.normals.size(), 8u);
+  EXPECT_NEAR(SignedVolume(box), size.prod(), 1e-18);
+  std::map<std::pair<int, int>, int> edges;  // closed: every directed edge once, and its reverse once
+  for (const auto& t : box.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+  EXPECT_EQ(edges.size(), 36u);
+  for (const auto& [e, count] : edges) EXPECT_TRUE(count == 1 && edges.count({e.second, e.first})) << e.first;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_LT((box.vertices[i].cwiseAbs() - size / 2).cwiseAbs().maxCoeff(), 1e-15) << i;
+    EXPECT_LT((box.normals[i] - box.vertices[i].cwiseSign() / std::sqrt(3.0)).norm(), 1e-15) << i;
+  }
+  EXPECT_THROW(BoxModelMesh({0.1, -0.1, 0.1}), std::invalid_argument);
+}
+
+TEST(BopModels, DiameterIsTheFarthestPairOfVerticesNotTheBoxDiagonal) {
+  // A box: its diagonal. A cylinder (an even number of segments has opposite rim vertices): sqrt(h^2 + d^2).
+  const Eigen::Vector3d size(0.0146, 0.0117, 0.0087);
+  const BopModelInfo box = BopModelInfoOfMesh(3, BoxModelMesh(size));
+  EXPECT_EQ(box.obj_id, 3);
+  EXPECT_NEAR(box.diameter_m, size.norm(), 1e-15);
+  EXPECT_LT((box.min_m + size / 2).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((box.size_m - size).cwiseAbs().maxCoeff(), 1e-15);
+  const double r = 0.0026, h = 0.0025;
+  const BopModelInfo cyl = BopModelInfoOfMesh(1, CylinderMesh(r, h, 64));
+  EXPECT_NEAR(cyl.diameter_m, std::hypot(h, 2 * r), 1e-15);
+  EXPECT_LT((cyl.size_m - Eigen::Vector3d(2 * r, 2 * r, h)).cwiseAbs().maxCoeff(), 1e-15);
+  // Its bounding-box diagonal, the old models_info diameter, is sqrt(h^2 + 2 d^2).
+  EXPECT_GT(cyl.size_m.norm(), 1.1 * cyl.diameter_m);
+  // A regular tetrahedron in the cube [-1, 1]^3: the diameter is an edge, 2 sqrt(2), not the cube's 2 sqrt(3).
+  BopModelMesh tet;
+  tet.vertices = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  tet.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  const BopModelInfo t = BopModelInfoOfMesh(4, tet);
+  EXPECT_NEAR(t.diameter_m, 2 * std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(t.min_m, Eigen::Vector3d(-1, -1, -1));
+  EXPECT_EQ(t.size_m, Eigen::Vector3d(2, 2, 2));
+  EXPECT_NEAR(PointsDiameter(tet.vertices), t.diameter_m, 1e-15);
+  EXPECT_THROW(BopModelInfoOfMesh(1, BopModelMesh{}), std::invalid_argument);
+}
+
+TEST(BopModels, PlyAndModelsInfoReadBackAsBopToolkitReadsThem) {
+  const std::string root = TempDir("bop_models");
+  const Eigen::Vector3d size(0.0459, 0.0145, 0.0338);
+  BopModelMesh cylinder = CylinderMesh(0.0026, 0.0025, 64);  // no normals: written without nx ny nz
+  for (auto& v : cylinder.vertices) v += Eigen::Vector3d(0.009, 0.001, 0.01565);  // off-centre, as in a part
+  WriteBopModels(root, {{7, BoxModelMesh(size)}, {2, cylinder}});
+  EXPECT_EQ(FilesUnder(root), (std::set<std::string>{"models/models_info.json", "models/obj_000002.ply",
+                                                     "models/obj_000007.ply"}));
+  const std::string header = ReadFile(root + "/models/obj_000007.ply").substr(0, 300);
+  EXPECT_EQ(header.substr(0, header.find("end_header")),
+            "ply\nformat ascii 1.0\ncomment object model in millimetres (BOP)\nelement vertex 8\n"
+            "property float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+            "property float nz\nelement face 12\nproperty list uchar int vertex_indices\n");
+
+  const json info = json::parse(ReadFile(root + "/models/models_info.json"));
+  ASSERT_EQ(info.size(), 2u);
+  for (const auto& [obj_id, mesh] : std::vector<std::pair<int, BopModelMesh>>{{7, BoxModelMesh(size)}, {2, cylinder}}) {
+    SCOPED_TRACE("obj_id " + std::to_string(obj_id));
+    const LoadedPly ply = LoadPlyLikeBopToolkit(root + "/models/" + cv::format("obj_%06d.ply", obj_id));
+    ASSERT_EQ(ply.pts.size(), mesh.vertices.size());
+    ASSERT_EQ(ply.normals.size(), mesh.normals.size());
+    for (std::size_t i = 0; i < ply.pts.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        // Millimetres; the text reads back as exactly the float nearest to the value.
+        EXPECT_EQ(float(ply.pts[i][k]), float(1000.0 * mesh.vertices[i][k])) << i;
+        EXPECT_NEAR(ply.pts[i][k], 1000.0 * mesh.vertices[i][k], 1e-5) << i;
+        if (!ply.normals.empty()) {
+          EXPECT_EQ(float(ply.normals[i][k]), float(mesh.normals[i][k])) << i;
+        }
+      }
+    EXPECT_EQ(ply.faces, mesh.triangles);
+    // models_info.json as calc_model_info.py would compute it from the PLY (float vertices: 1e-4 mm).
+    const json& m = info.at(std::to_string(obj_id));
+    EXPECT_EQ(m.size(), 7u);
+    Eigen::Vector3d lo = ply.pts[0], hi = lo;
+    for (const auto& p : ply.pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    EXPECT_NEAR(m.at("diameter").get<double>(), PointsDiameter(ply.pts), 1e-4);
+    const char* axes[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(m.at(std::string("min_") + axes[k]).get<double>(), lo[k], 1e-4);
+      EXPECT_NEAR(m.at(std::string("size_") + axes[k]).get<double>(), hi[k] - lo[k], 1e-4);
+    }
+  }
+  EXPECT_NEAR(info.at("7").at("diameter").get<double>(), 1000.0 * size.norm(), 1e-9);
+
+  // Everything is checked before anything is written.
+  const std::string bad_root = TempDir("bop_models_bad");
+  BopModelMesh bad_index = BoxModelMesh(size);
+  bad_index.triangles[3][1] = 8;
+  ExpectThrowContaining<std::invalid_argument>(
+      [&] { WriteBopModels(bad_root, {{1, BoxModelMesh(size)}, {2, bad_index}}); }, "vertex index 8");
+  BopModelMesh few_normals = BoxModelMesh(size);
+  few_normals.normals.pop_back();
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, few_normals}}); }, "7 normals");
+  BopModelMesh nan_vertex = BoxModelMesh(size);
+  nan_vertex.vertices[2].y() = std::nan("");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, nan_vertex}}); }, "not finite");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, cylinder}, {1, cylinder}}); },
+                                               "duplicate obj_id");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{0, cylinder}}); }, "obj_id");
+  EXPECT_TRUE(FilesUnder(bad_root).empty());
+  EXPECT_FALSE(fs::exists(bad_root + "/models"));
 }
 
 // ------------------------------------------------------------------------------------------------------------

@@ -104,6 +104,35 @@ struct BopModelInfo {
 };
 void WriteBopModelsInfo(const std::string& path, const std::vector<BopModelInfo>& models);
 
+// An object model: a triangle mesh in the object frame of the BOP labels (cam_R_m2c / cam_t_m2c map it into
+// the camera), metres.
+struct BopModelMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3d> normals;       // unit, one per vertex; or empty: written without nx ny nz
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise seen from outside
+};
+// A box of `size_m` centred on the origin, axes along the frame: 8 vertices (normals along the diagonals),
+// 12 triangles.
+BopModelMesh BoxModelMesh(const Eigen::Vector3d& size_m);
+// bop_toolkit's calc_model_info.py from the vertices: min and size of their bounding box, and the diameter as
+// misc.calc_pts_diameter computes it, the largest distance between two vertices (exact, all pairs). Throws
+// std::invalid_argument for a mesh without vertices.
+BopModelInfo BopModelInfoOfMesh(int obj_id, const BopModelMesh& mesh);
+// An ASCII PLY in mm: `element vertex` with float x y z [nx ny nz], `element face` with `list uchar int
+// vertex_indices`, the types and names bop_toolkit's load_ply reads (it knows float, double, int, uint and
+// uchar, and triangles only). Numbers are the shortest text that reads back as the same float. Throws
+// std::invalid_argument on non-finite values, indices out of range or a normals count that is neither 0 nor
+// the vertex count.
+void WriteBopModelPly(const std::string& path, const BopModelMesh& mesh);
+struct BopModel {
+  int obj_id = 0;  // >= 1, unique
+  BopModelMesh mesh;
+};
+// DATASET/models/obj_%06d.ply per model and DATASET/models/models_info.json from their vertices
+// (BopModelInfoOfMesh): where bop_toolkit's dataset_params (model_tpath, models_info_path) looks. Every model
+// is checked before any file is written.
+void WriteBopModels(const std::string& dataset_root, const std::vector<BopModel>& models);
+
 // The bounding box of the nonzero pixels of a CV_8UC1 mask, in the convention above.
 std::array<int, 4> BopBboxFromMask(const cv::Mat& mask);
 
