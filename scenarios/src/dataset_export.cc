@@ -276,6 +276,104 @@ std::string YamlQuoted(const std::string& s) {
   return out + "\"";
 }
 
+// ------------------------------------------------------------------------------------------------------------
+// COCO segmentation.
+
+// True when some background pixel of a 0 / 255 mask is cut off from the image's outside (8-connected: the
+// background between two diagonal pixels is open), i.e. when outer boundaries alone cannot describe the mask.
+bool HasHoles(const cv::Mat& binary) {
+  cv::Mat background;
+  cv::copyMakeBorder(binary, background, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::bitwise_not(background, background);
+  cv::Mat labels;
+  // Label 0 is the object; the border ring and all background reaching it are label 1.
+  return cv::connectedComponents(background, labels, 8, CV_32S) > 2;
+}
+
+// The outer boundary of the 4-connected component `label` whose first pixel in row-major order is `first`,
+// walked along pixel edges with the component on the right (clockwise on screen); vertices are pixel corners
+// (x = column, y = row), one where the walk turns. Where two of its pixels touch only at a corner the walk
+// turns right, staying with the pixel it goes round, so every edge between the component and background
+// reaching the outside is walked once.
+std::vector<cv::Point> OuterBoundary(const cv::Mat& labels, int label, cv::Point first) {
+  auto in = [&](int r, int c) {
+    return r >= 0 && c >= 0 && r < labels.rows && c < labels.cols && labels.at<int>(r, c) == label;
+  };
+  // Is there a boundary edge from corner p in direction d, with the component on its right?
+  auto edge = [&](cv::Point p, cv::Point d) {
+    if (d.x == 1) return in(p.y, p.x) && !in(p.y - 1, p.x);            // east: pixel below it inside
+    if (d.y == 1) return in(p.y, p.x - 1) && !in(p.y, p.x);            // south: pixel left of it inside
+    if (d.x == -1) return in(p.y - 1, p.x - 1) && !in(p.y, p.x - 1);   // west: pixel above it inside
+    return in(p.y - 1, p.x) && !in(p.y - 1, p.x - 1);                  // north: pixel right of it inside
+  };
+  const cv::Point start = first, east(1, 0);
+  std::vector<cv::Point> polygon{start};
+  cv::Point p = start, d = east;
+  // Each pixel edge is walked at most once: a bound on the walk.
+  const long limit = 2L * (labels.rows + 1) * (labels.cols + 1);
+  for (long step = 0;; ++step) {
+    if (step > limit) throw std::logic_error("COCO outer boundary walk did not close");
+    p += d;
+    const cv::Point right(-d.y, d.x), left(d.y, -d.x);
+    cv::Point next;
+    if (edge(p, right)) {
+      next = right;
+    } else if (edge(p, d)) {
+      next = d;
+    } else if (edge(p, left)) {
+      next = left;
+    } else {
+      throw std::logic_error("COCO outer boundary walk found no way on");
+    }
+    if (p == start && next == east) break;
+    if (next != d) polygon.push_back(p);
+    d = next;
+  }
+  return polygon;
+}
+
+// Column-major runs starting with a (possibly empty) run of zeros, as pycocotools' rleEncode.
+json UncompressedRle(const cv::Mat& binary) {
+  json counts = json::array();
+  bool value = false;
+  long run = 0;
+  for (int c = 0; c < binary.cols; ++c) {
+    for (int r = 0; r < binary.rows; ++r) {
+      const bool on = binary.at<std::uint8_t>(r, c) != 0;
+      if (on != value) {
+        counts.push_back(run);
+        run = 0;
+        value = on;
+      }
+      ++run;
+    }
+  }
+  counts.push_back(run);
+  return json{{"counts", std::move(counts)}, {"size", {binary.rows, binary.cols}}};
+}
+
+json CocoSegmentation(const cv::Mat& binary) {
+  if (HasHoles(binary)) return UncompressedRle(binary);
+  cv::Mat labels;
+  const int n = cv::connectedComponents(binary, labels, 4, CV_32S);
+  std::vector<cv::Point> first(static_cast<std::size_t>(n), cv::Point(-1, -1));
+  for (int r = 0; r < labels.rows; ++r)
+    for (int c = 0; c < labels.cols; ++c) {
+      const int l = labels.at<int>(r, c);
+      if (l > 0 && first[l].x < 0) first[l] = cv::Point(c, r);
+    }
+  json polygons = json::array();
+  for (int l = 1; l < n; ++l) {
+    json polygon = json::array();
+    for (const cv::Point& p : OuterBoundary(labels, l, first[l])) {
+      polygon.push_back(double(p.x));
+      polygon.push_back(double(p.y));
+    }
+    polygons.push_back(std::move(polygon));
+  }
+  return polygons;
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------------------
@@ -622,45 +720,13 @@ void CocoWriter::AddAnnotation(int image_id, int category_id, const cv::Mat& mas
     box = {double(b.x), double(b.y), double(b.width), double(b.height)};
   }
 
-  json segmentation = json::array();
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(binary.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  for (const std::vector<cv::Point>& contour : contours) {
-    if (contour.size() < 3) continue;
-    json polygon = json::array();
-    for (const cv::Point& p : contour) {
-      polygon.push_back(double(p.x));
-      polygon.push_back(double(p.y));
-    }
-    segmentation.push_back(std::move(polygon));
-  }
-  if (segmentation.empty()) {
-    // Uncompressed RLE, column-major runs starting with a (possibly empty) run of zeros, as pycocotools.
-    json counts = json::array();
-    bool value = false;
-    long run = 0;
-    for (int c = 0; c < binary.cols; ++c) {
-      for (int r = 0; r < binary.rows; ++r) {
-        const bool on = binary.at<std::uint8_t>(r, c) != 0;
-        if (on != value) {
-          counts.push_back(run);
-          run = 0;
-          value = on;
-        }
-        ++run;
-      }
-    }
-    counts.push_back(run);
-    segmentation = json{{"counts", std::move(counts)}, {"size", {binary.rows, binary.cols}}};
-  }
-
   annotations_.push_back({{"id", static_cast<int>(annotations_.size()) + 1},
                           {"image_id", image_id},
                           {"category_id", category_id},
                           {"bbox", box},
                           {"area", double(area)},
                           {"iscrowd", 0},
-                          {"segmentation", std::move(segmentation)}});
+                          {"segmentation", CocoSegmentation(binary)}});
 }
 
 void CocoWriter::Write(const std::string& path) const {

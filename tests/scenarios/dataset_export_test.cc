@@ -1,11 +1,12 @@
 // Tests of the dataset exporters: each output is read back the way its consumer would read it (JSON parser,
-// OpenCV's PNG reader, the YOLO line format, COCO polygons rasterised again, object models parsed as
-// bop_toolkit's load_ply does) and compared with the input.
+// OpenCV's PNG reader, the YOLO line format, COCO segmentations decoded by a port of pycocotools' maskApi.c,
+// object models parsed as bop_toolkit's load_ply does) and compared with the input.
 #include "scenarios/dataset_export.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -19,6 +20,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "coco_mask_api_port.h"
 
 namespace scenarios {
 namespace {
@@ -712,24 +715,6 @@ TEST(BopModels, PlyAndModelsInfoReadBackAsBopToolkitReadsThem) {
 // ------------------------------------------------------------------------------------------------------------
 // COCO.
 
-double Iou(const cv::Mat& a, const cv::Mat& b) {
-  return double(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
-}
-
-cv::Mat DecodeUncompressedRle(const json& rle) {
-  const int h = rle.at("size")[0].get<int>(), w = rle.at("size")[1].get<int>();
-  cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
-  long at = 0;
-  bool on = false;
-  for (const json& run : rle.at("counts")) {
-    for (long k = 0; k < run.get<long>(); ++k, ++at)
-      if (on) mask.at<uchar>(static_cast<int>(at % h), static_cast<int>(at / h)) = 255;
-    on = !on;
-  }
-  EXPECT_EQ(at, long(h) * w);
-  return mask;
-}
-
 TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   const int W = 80, H = 60;
   std::vector<cv::Mat> masks;
@@ -744,9 +729,12 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   cv::rectangle(two, cv::Rect(2, 48, 10, 10), 1, cv::FILLED);  // nonzero, not only 255
   cv::ellipse(two, {50, 52}, {12, 5}, 20.0, 0.0, 360.0, 1, cv::FILLED);
   masks.push_back(two);
-  cv::Mat line = cv::Mat::zeros(H, W, CV_8UC1);  // one pixel thin: no polygon, RLE instead
+  cv::Mat line = cv::Mat::zeros(H, W, CV_8UC1);  // one pixel thin: a polygon all the same
   cv::line(line, {70, 2}, {78, 2}, 255);
   masks.push_back(line);
+  cv::Mat ring = cv::Mat::zeros(H, W, CV_8UC1);  // a hole: RLE
+  cv::circle(ring, {60, 30}, 8, 255, 3);
+  masks.push_back(ring);
 
   CocoWriter coco;
   coco.AddCategory(1, "usb_c");
@@ -760,6 +748,7 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   coco.AddAnnotation(im1, 7, masks[1]);
   coco.AddAnnotation(im2, 1, masks[2]);
   coco.AddAnnotation(im2, 7, masks[3]);
+  coco.AddAnnotation(im2, 1, masks[4]);
   const std::array<double, 4> given{38.5, 4.0, 33.0, 42.0};
   coco.AddAnnotation(im2, 7, masks[1], given);
   EXPECT_THROW(coco.AddAnnotation(3, 1, masks[0]), std::invalid_argument);
@@ -785,7 +774,7 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   EXPECT_EQ(j.at("categories")[0].at("supercategory").get<std::string>(), "connector");
 
   const json& anns = j.at("annotations");
-  ASSERT_EQ(anns.size(), 5u);
+  ASSERT_EQ(anns.size(), 6u);
   for (std::size_t i = 0; i < anns.size(); ++i) {
     SCOPED_TRACE("annotation " + std::to_string(i));
     const json& a = anns[i];
@@ -793,42 +782,241 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
     EXPECT_TRUE(image_ids.count(a.at("image_id").get<int>()));
     EXPECT_TRUE(category_ids.count(a.at("category_id").get<int>()));
     EXPECT_EQ(a.at("iscrowd").get<int>(), 0);
-    const cv::Mat mask = masks[i < 4 ? i : 1] != 0;
+    const cv::Mat mask = masks[i < 5 ? i : 1] != 0;
     EXPECT_DOUBLE_EQ(a.at("area").get<double>(), cv::countNonZero(mask));
     ASSERT_EQ(a.at("bbox").size(), 4u);
     for (const json& v : a.at("bbox")) EXPECT_TRUE(v.is_number_float());
     const std::vector<double> bbox = a.at("bbox").get<std::vector<double>>();
-    if (i == 4) {
+    if (i == 5) {
       EXPECT_EQ(bbox, std::vector<double>(given.begin(), given.end()));
     } else {
       const std::array<int, 4> e = ExtremesBox(mask);
       EXPECT_EQ(bbox, (std::vector<double>{double(e[0]), double(e[1]), double(e[2]), double(e[3])}));
     }
 
+    // pycocotools decodes exactly the mask; polygons unless there is a hole.
     const json& seg = a.at("segmentation");
-    cv::Mat raster;
-    if (i == 3) {
-      ASSERT_TRUE(seg.is_object()) << "a one-pixel line has no polygon: RLE";
-      EXPECT_EQ(seg.at("size"), (json{H, W}));
-      raster = DecodeUncompressedRle(seg);
-      EXPECT_EQ(cv::countNonZero(raster != mask), 0);
+    const cv::Mat decoded = coco_port::AnnToMask(seg, H, W);
+    EXPECT_EQ(cv::countNonZero(decoded != mask), 0);
+    EXPECT_EQ(seg.is_object(), i == 4);
+    if (seg.is_array()) {
+      EXPECT_EQ(seg.size(), i == 2 ? 2u : 1u);
+    }
+  }
+}
+
+// Independent of the writer: does some background pixel not reach the image's outside through 8-connected
+// background?
+bool HasHole(const cv::Mat& mask) {
+  const int H = mask.rows + 2, W = mask.cols + 2;
+  auto bg = [&](int r, int c) {
+    return r == 0 || c == 0 || r == H - 1 || c == W - 1 || mask.at<uchar>(r - 1, c - 1) == 0;
+  };
+  std::vector<char> seen(std::size_t(H) * W, 0);
+  std::deque<std::pair<int, int>> queue{{0, 0}};
+  seen[0] = 1;
+  while (!queue.empty()) {
+    const auto [r, c] = queue.front();
+    queue.pop_front();
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int rr = r + dr, cc = c + dc;
+        if (rr < 0 || cc < 0 || rr >= H || cc >= W || seen[std::size_t(rr) * W + cc] || !bg(rr, cc)) continue;
+        seen[std::size_t(rr) * W + cc] = 1;
+        queue.emplace_back(rr, cc);
+      }
+  }
+  for (int r = 1; r < H - 1; ++r)
+    for (int c = 1; c < W - 1; ++c)
+      if (bg(r, c) && !seen[std::size_t(r) * W + c]) return true;
+  return false;
+}
+
+// Masks that break boundary tracers: single pixels in the corners, lines one pixel thin (straight and
+// diagonal, 8-connected only), pixels touching only at corners (a checkerboard, a ring with a diagonal gap),
+// holes (with an island inside one), the whole image, shapes on the border, spirals and combs.
+std::vector<cv::Mat> AdversarialMasks() {
+  std::vector<cv::Mat> out;
+  auto blank = [](int h, int w) { return cv::Mat(cv::Mat::zeros(h, w, CV_8UC1)); };
+  for (const cv::Size sz : {cv::Size(1, 1), cv::Size(1, 9), cv::Size(9, 1), cv::Size(64, 48)}) {
+    const int h = sz.height, w = sz.width;
+    for (const cv::Point p : {cv::Point(0, 0), cv::Point(w - 1, 0), cv::Point(0, h - 1), cv::Point(w - 1, h - 1),
+                              cv::Point(w / 2, h / 2)}) {
+      cv::Mat m = blank(h, w);
+      m.at<uchar>(p) = 255;
+      out.push_back(m);
+    }
+    out.push_back(cv::Mat(h, w, CV_8UC1, cv::Scalar(255)));  // the whole image
+  }
+  const int H = 48, W = 64;
+  cv::Mat m = blank(H, W);
+  cv::line(m, {0, 0}, {W - 1, 0}, 255);  // along the top border
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {W - 1, 0}, {W - 1, H - 1}, 255);  // along the right border
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {3, 5}, {40, 42}, 255, 1, cv::LINE_8);  // diagonal: pixels touching at corners only
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {60, 2}, {10, 45}, 255, 1, cv::LINE_8);  // anti-diagonal, steps of two slopes
+  out.push_back(m.clone());
+  m = blank(H, W);
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) m.at<uchar>(r, c) = (r + c) % 2 ? 255 : 0;  // checkerboard
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::rectangle(m, cv::Rect(10, 10, 9, 9), 255, 1);  // a square ring: a hole
+  out.push_back(m.clone());
+  m.at<uchar>(14, 14) = 255;  // an island inside the hole
+  out.push_back(m.clone());
+  m = blank(H, W);  // a 3 x 3 ring with one corner missing: its centre meets the outside diagonally
+  for (const cv::Point p : {cv::Point(20, 20), cv::Point(21, 20), cv::Point(22, 20), cv::Point(20, 21),
+                            cv::Point(22, 21), cv::Point(20, 22), cv::Point(21, 22)})
+    m.at<uchar>(p) = 255;
+  out.push_back(m.clone());
+  m = blank(H, W);  // two blocks touching at one corner, and a pixel pair likewise
+  cv::rectangle(m, cv::Rect(5, 5, 4, 4), 255, cv::FILLED);
+  cv::rectangle(m, cv::Rect(9, 9, 4, 4), 255, cv::FILLED);
+  m.at<uchar>(30, 30) = m.at<uchar>(31, 31) = 255;
+  out.push_back(m.clone());
+  m = blank(H, W);  // a U open to the bottom border
+  cv::rectangle(m, cv::Rect(20, 20, 20, H - 20), 255, cv::FILLED);
+  cv::rectangle(m, cv::Rect(24, 24, 12, H - 24), 0, cv::FILLED);
+  out.push_back(m.clone());
+  m = blank(H, W);  // a comb: one-pixel teeth one pixel apart
+  cv::rectangle(m, cv::Rect(4, 30, 41, 3), 255, cv::FILLED);
+  for (int c = 4; c < 45; c += 2) cv::line(m, {c, 10}, {c, 29}, 255);
+  out.push_back(m.clone());
+  m = blank(H, W);  // a square spiral, one pixel wide with one-pixel gaps
+  {
+    int x0 = 2, y0 = 2, x1 = W - 3, y1 = H - 3;
+    while (x0 < x1 && y0 < y1) {
+      cv::line(m, {x0, y0}, {x1, y0}, 255);
+      cv::line(m, {x1, y0}, {x1, y1}, 255);
+      cv::line(m, {x1, y1}, {x0, y1}, 255);
+      cv::line(m, {x0, y1}, {x0, y0 + 2}, 255);
+      cv::line(m, {x0, y0 + 2}, {x0 + 2, y0 + 2}, 255);
+      x0 += 2, y0 += 2, x1 -= 2, y1 -= 2;
+    }
+  }
+  out.push_back(m.clone());
+  return out;
+}
+
+// Random masks: noise of every density (many components, holes), unions of filled and outlined shapes, and
+// random star polygons (concave, self-touching), on images from 1 x 1 to 64 x 48.
+std::vector<cv::Mat> RandomMasks(int count) {
+  cv::RNG rng(20261218);
+  std::vector<cv::Mat> out;
+  while (static_cast<int>(out.size()) < count) {
+    const int kind = rng.uniform(0, 3);
+    const int h = rng.uniform(1, 49), w = rng.uniform(1, 65);
+    cv::Mat m = cv::Mat::zeros(h, w, CV_8UC1);
+    if (kind == 0) {
+      const double density = rng.uniform(0.02, 0.98);
+      for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) m.at<uchar>(r, c) = rng.uniform(0.0, 1.0) < density ? 255 : 0;
+    } else if (kind == 1) {
+      for (int n = rng.uniform(1, 6); n > 0; --n) {
+        const cv::Point c(rng.uniform(-3, w + 3), rng.uniform(-3, h + 3));
+        const int thickness = rng.uniform(0, 3) == 0 ? 1 : cv::FILLED;
+        switch (rng.uniform(0, 4)) {
+          case 0: cv::circle(m, c, rng.uniform(0, 15), 255, thickness); break;
+          case 1: cv::rectangle(m, cv::Rect(c.x, c.y, rng.uniform(1, 20), rng.uniform(1, 20)), 255, thickness); break;
+          case 2:
+            cv::ellipse(m, c, {rng.uniform(1, 20), rng.uniform(1, 8)}, rng.uniform(0.0, 180.0), 0, 360, 255, thickness);
+            break;
+          default: cv::line(m, c, {rng.uniform(0, w), rng.uniform(0, h)}, 255, rng.uniform(1, 3)); break;
+        }
+      }
+    } else {
+      std::vector<cv::Point> star;
+      const cv::Point2d centre(rng.uniform(0.0, double(w)), rng.uniform(0.0, double(h)));
+      const int n = rng.uniform(3, 14);
+      for (int k = 0; k < n; ++k) {
+        const double a = 2 * M_PI * (k + rng.uniform(0.0, 0.9)) / n, radius = rng.uniform(0.5, 0.7 * std::max(h, w));
+        star.emplace_back(cvRound(centre.x + radius * std::cos(a)), cvRound(centre.y + radius * std::sin(a)));
+      }
+      cv::fillPoly(m, std::vector<std::vector<cv::Point>>{star}, 255, rng.uniform(0, 2) ? cv::LINE_8 : cv::LINE_4);
+    }
+    if (cv::countNonZero(m) > 0) out.push_back(m);
+  }
+  return out;
+}
+
+TEST(CocoWriter, SegmentationDecodesWithPycocotoolsToExactlyTheMask) {
+  std::vector<cv::Mat> masks = AdversarialMasks();
+  const std::size_t adversarial = masks.size();
+  for (const cv::Mat& m : RandomMasks(1500)) masks.push_back(m);
+  CocoWriter coco;
+  coco.AddCategory(1, "part");
+  for (const cv::Mat& m : masks) coco.AddAnnotation(coco.AddImage("x.png", m.cols, m.rows), 1, m);
+  const std::string path = TempDir("coco_exact") + "/annotations.json";
+  coco.Write(path);
+  const json anns = json::parse(ReadFile(path)).at("annotations");
+  ASSERT_EQ(anns.size(), masks.size());
+  int polygons = 0, rles = 0, holes = 0;
+  for (std::size_t i = 0; i < masks.size(); ++i) {
+    SCOPED_TRACE((i < adversarial ? "adversarial mask " : "random mask ") + std::to_string(i));
+    const cv::Mat& mask = masks[i];
+    const json& seg = anns[i].at("segmentation");
+    cv::Mat decoded;
+    try {
+      decoded = coco_port::AnnToMask(seg, mask.rows, mask.cols);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "pycocotools would not decode it: " << e.what();
       continue;
     }
-    ASSERT_TRUE(seg.is_array());
-    EXPECT_EQ(seg.size(), i == 2 ? 2u : 1u);
-    std::vector<std::vector<cv::Point>> polygons;
-    for (const json& poly : seg) {
-      ASSERT_EQ(poly.size() % 2, 0u);
-      ASSERT_GE(poly.size(), 6u);
-      std::vector<cv::Point> pts;
-      for (std::size_t k = 0; k < poly.size(); k += 2)
-        pts.emplace_back(cvRound(poly[k].get<double>()), cvRound(poly[k + 1].get<double>()));
-      polygons.push_back(pts);
+    ASSERT_EQ(cv::countNonZero(decoded != mask), 0) << seg.dump().substr(0, 400);
+    EXPECT_EQ(anns[i].at("area").get<double>(), cv::countNonZero(decoded));
+    // Polygons wherever they can carry the mask; their vertices are pixel corners, joined by axis-parallel
+    // edges, inside [0, w] x [0, h].
+    const bool hole = HasHole(mask);
+    holes += hole;
+    EXPECT_EQ(seg.is_object(), hole);
+    if (seg.is_object()) {
+      ++rles;
+      continue;
     }
-    raster = cv::Mat::zeros(H, W, CV_8UC1);
-    cv::fillPoly(raster, polygons, 255);
-    EXPECT_GT(Iou(raster, mask), 0.9);
+    ++polygons;
+    for (const json& poly : seg) {
+      const std::size_t n = poly.size() / 2;
+      ASSERT_GE(n, 4u);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double x = poly[2 * k].get<double>(), y = poly[2 * k + 1].get<double>();
+        const double xn = poly[2 * ((k + 1) % n)].get<double>(), yn = poly[2 * ((k + 1) % n) + 1].get<double>();
+        EXPECT_TRUE(x == std::floor(x) && y == std::floor(y) && x >= 0 && y >= 0 && x <= mask.cols && y <= mask.rows);
+        EXPECT_TRUE((x == xn) != (y == yn)) << "edge " << k << " is not axis-parallel or has no length";
+      }
+    }
   }
+  // Both forms were exercised, and most masks came out as polygons.
+  EXPECT_GT(rles, 50);
+  EXPECT_GT(polygons, 900);
+  EXPECT_EQ(rles, holes);
+}
+
+// What the exporter wrote before: cv::findContours polygons run through the boundary pixels' centres, but
+// rleFrPoly takes vertices for pixel corners, so a 10 x 10 square decodes as 9 x 9 (and a one-pixel line as
+// nothing at all). The port must see that, or the test above would prove nothing.
+TEST(CocoWriter, PycocotoolsPortDecodesCentreTracedPolygonsAPixelShort) {
+  cv::Mat square = cv::Mat::zeros(30, 40, CV_8UC1);
+  cv::rectangle(square, cv::Rect(12, 7, 10, 10), 255, cv::FILLED);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(square.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  ASSERT_EQ(contours.size(), 1u);
+  json centre_traced = json::array({json::array()});
+  for (const cv::Point& p : contours[0]) {
+    centre_traced[0].push_back(double(p.x));
+    centre_traced[0].push_back(double(p.y));
+  }
+  const cv::Mat decoded = coco_port::AnnToMask(centre_traced, 30, 40);
+  EXPECT_EQ(cv::countNonZero(decoded), 81);
+  EXPECT_EQ(cv::countNonZero(decoded & square), 81);  // rows 7..15, columns 12..20: one row and column lost
+  // Corner-traced, the same square is exact.
+  const cv::Mat exact = coco_port::AnnToMask(json::array({{12, 7, 22, 7, 22, 17, 12, 17}}), 30, 40);
+  EXPECT_EQ(cv::countNonZero(exact != square), 0);
 }
 
 // ------------------------------------------------------------------------------------------------------------

@@ -154,10 +154,16 @@ class CocoWriter {
   int AddImage(const std::string& file_name, int width, int height);  // returns the image id (1-based)
   // mask: CV_8UC1 of the image's size, nonzero = object; it must not be empty (std::invalid_argument, as for an
   // unknown image or category). bbox from the mask's extreme pixels when omitted; area = mask pixel count;
-  // segmentation = polygons [x1, y1, x2, y2, ...] through the boundary pixel centres of the mask's outer
-  // contours (cv::findContours, CHAIN_APPROX_SIMPLE, polygons of >= 3 points; holes are not cut out), or an
-  // uncompressed RLE {"counts", "size": [h, w]} (column-major, as pycocotools) when no contour gives a
-  // polygon (masks one pixel thin). iscrowd = 0.
+  // iscrowd = 0. The segmentation decodes with pycocotools (COCO.annToMask: maskApi.c rleFrPoly per polygon,
+  // merged) to exactly this mask, so area and segmentation agree:
+  //  - polygons [x1, y1, x2, y2, ...], one per 4-connected component, tracing its outer boundary along the
+  //    pixel edges, vertices at pixel corners (pixel (r, c) is the square [c, c + 1] x [r, r + 1]: rleFrPoly
+  //    reads vertices as corners, so a polygon through pixel centres would lose half a pixel all round),
+  //    only where the boundary turns. rleFrPoly fills by crossings of each column's centre line, which such
+  //    a polygon meets exactly at the component's top and bottom pixel edges;
+  //  - an uncompressed RLE {"counts", "size": [h, w]} (column-major runs starting with background, as
+  //    pycocotools) when the mask has a hole (background not 8-connected to the image's outside), which an
+  //    outer boundary cannot carry.
   void AddAnnotation(int image_id, int category_id, const cv::Mat& mask,
                      std::optional<std::array<double, 4>> bbox = std::nullopt);
   void Write(const std::string& path) const;  // {"info", "licenses", "images", "annotations", "categories"}
