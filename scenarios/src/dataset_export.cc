@@ -808,11 +808,19 @@ std::vector<YoloBox> ReadYoloLabels(const std::string& path, int image_width, in
 
 void WriteYoloDataYaml(const std::string& path, const std::string& dataset_root, const std::string& train_list,
                        const std::string& val_list, const std::vector<std::string>& class_names) {
-  if (dataset_root.empty() || train_list.empty() || val_list.empty())
-    throw std::invalid_argument("'" + path + "': dataset_root, train_list and val_list must not be empty");
+  if (train_list.empty() || val_list.empty())
+    throw std::invalid_argument("'" + path + "': train_list and val_list must not be empty");
+  if (!dataset_root.empty() && !fs::path(dataset_root).is_absolute())
+    throw std::invalid_argument("'" + path + "': dataset_root '" + dataset_root +
+                                "' is relative, which Ultralytics reads under its datasets_dir setting, not beside "
+                                "the data.yaml; give an absolute path, or none to root the dataset at the data.yaml");
   if (class_names.empty()) throw std::invalid_argument("'" + path + "': no class names");
   std::string out = "# YOLO dataset (Ultralytics data.yaml); class indices are the label files' first column.\n";
-  out += "path: " + YamlQuoted(dataset_root) + "\n";
+  if (dataset_root.empty()) {
+    out += "# No `path`: the dataset root is this file's folder, and train / val are relative to it.\n";
+  } else {
+    out += "path: " + YamlQuoted(dataset_root) + "\n";
+  }
   out += "train: " + YamlQuoted(train_list) + "\n";
   out += "val: " + YamlQuoted(val_list) + "\n";
   out += "nc: " + std::to_string(class_names.size()) + "\n";

@@ -548,7 +548,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         const fs::path link = yolo / "images" / (stem + ".png");
         fs::remove(link);
         fs::create_symlink(fs::path("../../bop") / rgb_rel, link);
-        yolo_list << "images/" << stem << ".png\n";
+        yolo_list << "./images/" << stem << ".png\n";  // "./": relative to train.txt (dataset_export.h)
         storage_ms += MsSince(t0);
         ++samples;
       }
@@ -619,7 +619,9 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
       if (!f) throw std::runtime_error(list + ": cannot write");
       fs::rename(list + ".tmp", list);
     }
-    WriteYoloDataYaml((yolo / "data.yaml").string(), ".", "train.txt", "train.txt", yolo_names);
+    // No `path`: Ultralytics then roots the dataset at data.yaml's folder, wherever the dataset is moved
+    // (an absolute path written now would name the staging folder DIR.partial).
+    WriteYoloDataYaml((yolo / "data.yaml").string(), "", "train.txt", "train.txt", yolo_names);
     result.completed = true;
   } catch (const std::exception& e) {
     result.completed = false;

@@ -1,6 +1,6 @@
 // Tests of the dataset exporters: each output is read back the way its consumer would read it (JSON parser,
-// OpenCV's PNG reader, the YOLO line format, COCO segmentations decoded by a port of pycocotools' maskApi.c,
-// object models parsed as bop_toolkit's load_ply does) and compared with the input.
+// OpenCV's PNG reader, the YOLO line format and data.yaml resolution, COCO segmentations decoded by a port of
+// pycocotools' maskApi.c, object models parsed as bop_toolkit's load_ply does) and compared with the input.
 #include "scenarios/dataset_export.h"
 
 #include <gtest/gtest.h>
@@ -1078,6 +1078,54 @@ TEST(Yolo, DataYaml) {
             "  0: \"usb_c\"\n"
             "  1: \"rj45: \\\"shielded\\\"\"\n");
   EXPECT_THROW(WriteYoloDataYaml(dir + "/e.yaml", "/d", "t", "v", {}), std::invalid_argument);
+  // A relative path is read under Ultralytics' datasets_dir, not beside the file: refused.
+  ExpectThrowContaining<std::invalid_argument>(
+      [&] { WriteYoloDataYaml(dir + "/r.yaml", ".", "train.txt", "train.txt", {"a"}); }, "datasets_dir");
+  EXPECT_FALSE(fs::exists(dir + "/r.yaml"));
+}
+
+// The dataset cell's form: no `path`, so check_det_dataset roots the dataset at the data.yaml's folder
+// (path = Path(yaml_file).parent) and resolves train / val against it; list lines starting with "./" are
+// then relative to the list (get_img_files: x.replace("./", parent)). Emulated here on the written files.
+TEST(Yolo, DataYamlWithoutPathResolvesBesideTheFile) {
+  const std::string dir = TempDir("yolo_relocatable");
+  fs::create_directories(dir + "/images");
+  fs::create_directories(dir + "/labels");
+  cv::imwrite(dir + "/images/000001_000000.png", cv::Mat::zeros(12, 16, CV_8UC3));
+  WriteYoloLabels(dir + "/labels/000001_000000.txt", 16, 12, {{0, 2, 3, 4, 5}});
+  WriteFile(dir + "/train.txt", "./images/000001_000000.png\n");
+  WriteYoloDataYaml(dir + "/data.yaml", "", "train.txt", "train.txt", {"A0", "F"});
+  const std::string yaml = ReadFile(dir + "/data.yaml");
+  EXPECT_EQ(yaml,
+            "# YOLO dataset (Ultralytics data.yaml); class indices are the label files' first column.\n"
+            "# No `path`: the dataset root is this file's folder, and train / val are relative to it.\n"
+            "train: \"train.txt\"\n"
+            "val: \"train.txt\"\n"
+            "nc: 2\n"
+            "names:\n"
+            "  0: \"A0\"\n"
+            "  1: \"F\"\n");
+  EXPECT_EQ(yaml.find("\npath:"), std::string::npos);
+
+  // Move the dataset: it still resolves, as nothing in it names where it was written.
+  const std::string moved = TempDir("yolo_relocatable_moved") + "/dataset";
+  fs::rename(dir, moved);
+  const fs::path root = fs::path(moved + "/data.yaml").parent_path();
+  const fs::path list = root / "train.txt";
+  ASSERT_TRUE(fs::is_regular_file(list));
+  std::istringstream lines(ReadFile(list.string()));
+  int images = 0;
+  for (std::string line; std::getline(lines, line); ++images) {
+    ASSERT_EQ(line.rfind("./", 0), 0u) << line;
+    const std::string image = (root / line.substr(2)).string();
+    EXPECT_TRUE(fs::is_regular_file(image)) << image;
+    // img2label_paths: /images/ -> /labels/, extension -> .txt
+    std::string label = image;
+    label.replace(label.rfind("/images/"), 8, "/labels/");
+    label = label.substr(0, label.rfind('.')) + ".txt";
+    EXPECT_EQ(ReadYoloLabels(label, 16, 12).size(), 1u) << label;
+  }
+  EXPECT_EQ(images, 1);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Writers for synthetic training datasets in the formats other tools read (shared/CONVENTIONS.md, Outputs):
-// BOP scenes and camera / models_info files (bop_toolkit docs/bop_datasets_format.md), COCO instance
-// annotations (cocodataset.org "Data format", object detection) and YOLO text labels with their data.yaml.
+// BOP scenes, camera.json and object models (bop_toolkit docs/bop_datasets_format.md; models read as
+// bop_toolkit_lib/inout.py load_ply does), COCO instance annotations (cocodataset.org "Data format", decoded
+// as pycocotools' common/maskApi.c does) and YOLO text labels with their data.yaml (Ultralytics
+// ultralytics/data/utils.py check_det_dataset).
 #pragma once
 
 #include <array>
@@ -190,8 +192,15 @@ struct YoloBox {
 void WriteYoloLabels(const std::string& path, int image_width, int image_height, const std::vector<YoloBox>& boxes);
 // Back to pixels. Throws std::runtime_error naming the file and line on anything but five numbers a line.
 std::vector<YoloBox> ReadYoloLabels(const std::string& path, int image_width, int image_height);
-// Ultralytics data.yaml: path (dataset_root), train / val (image folders or list files relative to it), nc,
-// and names as {index: name}.
+// Ultralytics data.yaml: path (dataset_root; omitted when empty), train / val (image folders or list files),
+// nc, and names as {index: name}. Ultralytics' check_det_dataset roots the dataset at `path` when given (a
+// relative one under its DATASETS_DIR setting, or the working directory, never beside the file) and, without
+// `path`, at the data.yaml's own folder; train and val are then read relative to that root. So a relocatable
+// dataset omits `path` and names its lists relative to the data.yaml (std::invalid_argument for a relative
+// dataset_root). Ultralytics since PR #20607 (8.3.134, May 2025) finds that folder for any data= argument;
+// older ones put the folder of a relative data= argument under DATASETS_DIR too (issue #9503): give them the
+// data.yaml's absolute path. A list file's lines are relative to the list's folder only when they start with
+// "./" (ultralytics/data/base.py get_img_files); others are relative to the trainer's working directory.
 void WriteYoloDataYaml(const std::string& path, const std::string& dataset_root, const std::string& train_list,
                        const std::string& val_list, const std::vector<std::string>& class_names);
 
