@@ -9,6 +9,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -274,6 +276,104 @@ std::string YamlQuoted(const std::string& s) {
   return out + "\"";
 }
 
+// ------------------------------------------------------------------------------------------------------------
+// COCO segmentation.
+
+// True when some background pixel of a 0 / 255 mask is cut off from the image's outside (8-connected: the
+// background between two diagonal pixels is open), i.e. when outer boundaries alone cannot describe the mask.
+bool HasHoles(const cv::Mat& binary) {
+  cv::Mat background;
+  cv::copyMakeBorder(binary, background, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::bitwise_not(background, background);
+  cv::Mat labels;
+  // Label 0 is the object; the border ring and all background reaching it are label 1.
+  return cv::connectedComponents(background, labels, 8, CV_32S) > 2;
+}
+
+// The outer boundary of the 4-connected component `label` whose first pixel in row-major order is `first`,
+// walked along pixel edges with the component on the right (clockwise on screen); vertices are pixel corners
+// (x = column, y = row), one where the walk turns. Where two of its pixels touch only at a corner the walk
+// turns right, staying with the pixel it goes round, so every edge between the component and background
+// reaching the outside is walked once.
+std::vector<cv::Point> OuterBoundary(const cv::Mat& labels, int label, cv::Point first) {
+  auto in = [&](int r, int c) {
+    return r >= 0 && c >= 0 && r < labels.rows && c < labels.cols && labels.at<int>(r, c) == label;
+  };
+  // Is there a boundary edge from corner p in direction d, with the component on its right?
+  auto edge = [&](cv::Point p, cv::Point d) {
+    if (d.x == 1) return in(p.y, p.x) && !in(p.y - 1, p.x);            // east: pixel below it inside
+    if (d.y == 1) return in(p.y, p.x - 1) && !in(p.y, p.x);            // south: pixel left of it inside
+    if (d.x == -1) return in(p.y - 1, p.x - 1) && !in(p.y, p.x - 1);   // west: pixel above it inside
+    return in(p.y - 1, p.x) && !in(p.y - 1, p.x - 1);                  // north: pixel right of it inside
+  };
+  const cv::Point start = first, east(1, 0);
+  std::vector<cv::Point> polygon{start};
+  cv::Point p = start, d = east;
+  // Each pixel edge is walked at most once: a bound on the walk.
+  const long limit = 2L * (labels.rows + 1) * (labels.cols + 1);
+  for (long step = 0;; ++step) {
+    if (step > limit) throw std::logic_error("COCO outer boundary walk did not close");
+    p += d;
+    const cv::Point right(-d.y, d.x), left(d.y, -d.x);
+    cv::Point next;
+    if (edge(p, right)) {
+      next = right;
+    } else if (edge(p, d)) {
+      next = d;
+    } else if (edge(p, left)) {
+      next = left;
+    } else {
+      throw std::logic_error("COCO outer boundary walk found no way on");
+    }
+    if (p == start && next == east) break;
+    if (next != d) polygon.push_back(p);
+    d = next;
+  }
+  return polygon;
+}
+
+// Column-major runs starting with a (possibly empty) run of zeros, as pycocotools' rleEncode.
+json UncompressedRle(const cv::Mat& binary) {
+  json counts = json::array();
+  bool value = false;
+  long run = 0;
+  for (int c = 0; c < binary.cols; ++c) {
+    for (int r = 0; r < binary.rows; ++r) {
+      const bool on = binary.at<std::uint8_t>(r, c) != 0;
+      if (on != value) {
+        counts.push_back(run);
+        run = 0;
+        value = on;
+      }
+      ++run;
+    }
+  }
+  counts.push_back(run);
+  return json{{"counts", std::move(counts)}, {"size", {binary.rows, binary.cols}}};
+}
+
+json CocoSegmentation(const cv::Mat& binary) {
+  if (HasHoles(binary)) return UncompressedRle(binary);
+  cv::Mat labels;
+  const int n = cv::connectedComponents(binary, labels, 4, CV_32S);
+  std::vector<cv::Point> first(static_cast<std::size_t>(n), cv::Point(-1, -1));
+  for (int r = 0; r < labels.rows; ++r)
+    for (int c = 0; c < labels.cols; ++c) {
+      const int l = labels.at<int>(r, c);
+      if (l > 0 && first[l].x < 0) first[l] = cv::Point(c, r);
+    }
+  json polygons = json::array();
+  for (int l = 1; l < n; ++l) {
+    json polygon = json::array();
+    for (const cv::Point& p : OuterBoundary(labels, l, first[l])) {
+      polygon.push_back(double(p.x));
+      polygon.push_back(double(p.y));
+    }
+    polygons.push_back(std::move(polygon));
+  }
+  return polygons;
+}
+
 }  // namespace
 
 // ------------------------------------------------------------------------------------------------------------
@@ -441,6 +541,113 @@ void WriteBopModelsInfo(const std::string& path, const std::vector<BopModelInfo>
   WriteFileAtomically(path, DumpById(by_id));
 }
 
+BopModelMesh BoxModelMesh(const Eigen::Vector3d& size_m) {
+  for (int k = 0; k < 3; ++k) {
+    RequireFinite(size_m[k], "BoxModelMesh size");
+    if (size_m[k] < 0.0) throw std::invalid_argument("BoxModelMesh: size must be >= 0");
+  }
+  BopModelMesh mesh;
+  // Corner i has x, y, z on the + side where bit 0, 1, 2 is set; two triangles per face, wound outwards.
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d sign(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+    mesh.vertices.push_back(0.5 * sign.cwiseProduct(size_m));
+    mesh.normals.push_back(sign / std::sqrt(3.0));
+  }
+  static constexpr int kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};  // -x +x -y +y -z +z
+  for (const auto& f : kFaces) {
+    mesh.triangles.push_back({f[0], f[1], f[2]});
+    mesh.triangles.push_back({f[0], f[2], f[3]});
+  }
+  return mesh;
+}
+
+BopModelInfo BopModelInfoOfMesh(int obj_id, const BopModelMesh& mesh) {
+  if (mesh.vertices.empty())
+    throw std::invalid_argument("model " + std::to_string(obj_id) + ": the mesh has no vertices");
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  double diameter_sq = 0.0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d& p = mesh.vertices[i];
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+    for (std::size_t j = i + 1; j < mesh.vertices.size(); ++j)
+      diameter_sq = std::max(diameter_sq, (p - mesh.vertices[j]).squaredNorm());
+  }
+  return {obj_id, lo, hi - lo, std::sqrt(diameter_sq)};
+}
+
+namespace {
+
+void CheckMesh(const BopModelMesh& mesh, const std::string& what) {
+  if (mesh.vertices.empty()) throw std::invalid_argument(what + ": the mesh has no vertices");
+  if (!mesh.normals.empty() && mesh.normals.size() != mesh.vertices.size())
+    throw std::invalid_argument(what + ": " + std::to_string(mesh.normals.size()) + " normals for " +
+                                std::to_string(mesh.vertices.size()) + " vertices (give one each, or none)");
+  for (const auto* points : {&mesh.vertices, &mesh.normals})
+    for (const Eigen::Vector3d& p : *points)
+      for (int k = 0; k < 3; ++k) RequireFinite(p[k], what + ": a vertex or normal");
+  for (const Eigen::Vector3d& p : mesh.vertices)
+    if (1000.0 * p.cwiseAbs().maxCoeff() > std::numeric_limits<float>::max())
+      throw std::invalid_argument(what + ": a vertex is too far out for a float in mm");
+  const int n = static_cast<int>(mesh.vertices.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (int v : mesh.triangles[t])
+      if (v < 0 || v >= n)
+        throw std::invalid_argument(what + ": triangle " + std::to_string(t) + " has vertex index " +
+                                    std::to_string(v) + ", outside [0, " + std::to_string(n) + ")");
+}
+
+// The shortest decimal text that reads back as the same float; locale independent.
+std::string ShortestFloat(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<float>(v) + 0.0f);  // + 0: no "-0"
+  return std::string(buf, r.ptr);
+}
+
+std::string ModelPlyName(int obj_id) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "obj_%06d.ply", obj_id);
+  return buf;
+}
+
+}  // namespace
+
+void WriteBopModelPly(const std::string& path, const BopModelMesh& mesh) {
+  CheckMesh(mesh, "'" + path + "'");
+  const bool normals = !mesh.normals.empty();
+  std::string out = "ply\nformat ascii 1.0\ncomment object model in millimetres (BOP)\n";
+  out += "element vertex " + std::to_string(mesh.vertices.size()) + "\n";
+  out += "property float x\nproperty float y\nproperty float z\n";
+  if (normals) out += "property float nx\nproperty float ny\nproperty float nz\n";
+  out += "element face " + std::to_string(mesh.triangles.size()) + "\n";
+  out += "property list uchar int vertex_indices\nend_header\n";
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) out += (k ? " " : "") + ShortestFloat(1000.0 * mesh.vertices[i][k]);
+    for (int k = 0; normals && k < 3; ++k) out += " " + ShortestFloat(mesh.normals[i][k]);
+    out += "\n";
+  }
+  for (const auto& t : mesh.triangles)
+    out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  WriteFileAtomically(path, out);
+}
+
+void WriteBopModels(const std::string& dataset_root, const std::vector<BopModel>& models) {
+  const fs::path dir = fs::path(dataset_root) / "models";
+  std::vector<BopModelInfo> infos;
+  std::set<int> ids;
+  for (const BopModel& m : models) {
+    const std::string what = "'" + (dir / ModelPlyName(m.obj_id)).string() + "'";
+    if (m.obj_id < 1) throw std::invalid_argument(what + ": obj_id must be >= 1 (BOP ids are 1-based)");
+    if (!ids.insert(m.obj_id).second) throw std::invalid_argument(what + ": duplicate obj_id");
+    CheckMesh(m.mesh, what);
+    infos.push_back(BopModelInfoOfMesh(m.obj_id, m.mesh));
+  }
+  MakeDirectories(dir);
+  for (const BopModel& m : models) WriteBopModelPly((dir / ModelPlyName(m.obj_id)).string(), m.mesh);
+  WriteBopModelsInfo((dir / "models_info.json").string(), infos);
+}
+
 BopScene ReadBopScene(const std::string& scene_dir) {
   const fs::path dir(scene_dir);
   BopScene scene;
@@ -513,45 +720,13 @@ void CocoWriter::AddAnnotation(int image_id, int category_id, const cv::Mat& mas
     box = {double(b.x), double(b.y), double(b.width), double(b.height)};
   }
 
-  json segmentation = json::array();
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(binary.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  for (const std::vector<cv::Point>& contour : contours) {
-    if (contour.size() < 3) continue;
-    json polygon = json::array();
-    for (const cv::Point& p : contour) {
-      polygon.push_back(double(p.x));
-      polygon.push_back(double(p.y));
-    }
-    segmentation.push_back(std::move(polygon));
-  }
-  if (segmentation.empty()) {
-    // Uncompressed RLE, column-major runs starting with a (possibly empty) run of zeros, as pycocotools.
-    json counts = json::array();
-    bool value = false;
-    long run = 0;
-    for (int c = 0; c < binary.cols; ++c) {
-      for (int r = 0; r < binary.rows; ++r) {
-        const bool on = binary.at<std::uint8_t>(r, c) != 0;
-        if (on != value) {
-          counts.push_back(run);
-          run = 0;
-          value = on;
-        }
-        ++run;
-      }
-    }
-    counts.push_back(run);
-    segmentation = json{{"counts", std::move(counts)}, {"size", {binary.rows, binary.cols}}};
-  }
-
   annotations_.push_back({{"id", static_cast<int>(annotations_.size()) + 1},
                           {"image_id", image_id},
                           {"category_id", category_id},
                           {"bbox", box},
                           {"area", double(area)},
                           {"iscrowd", 0},
-                          {"segmentation", std::move(segmentation)}});
+                          {"segmentation", CocoSegmentation(binary)}});
 }
 
 void CocoWriter::Write(const std::string& path) const {
@@ -633,11 +808,19 @@ std::vector<YoloBox> ReadYoloLabels(const std::string& path, int image_width, in
 
 void WriteYoloDataYaml(const std::string& path, const std::string& dataset_root, const std::string& train_list,
                        const std::string& val_list, const std::vector<std::string>& class_names) {
-  if (dataset_root.empty() || train_list.empty() || val_list.empty())
-    throw std::invalid_argument("'" + path + "': dataset_root, train_list and val_list must not be empty");
+  if (train_list.empty() || val_list.empty())
+    throw std::invalid_argument("'" + path + "': train_list and val_list must not be empty");
+  if (!dataset_root.empty() && !fs::path(dataset_root).is_absolute())
+    throw std::invalid_argument("'" + path + "': dataset_root '" + dataset_root +
+                                "' is relative, which Ultralytics reads under its datasets_dir setting, not beside "
+                                "the data.yaml; give an absolute path, or none to root the dataset at the data.yaml");
   if (class_names.empty()) throw std::invalid_argument("'" + path + "': no class names");
   std::string out = "# YOLO dataset (Ultralytics data.yaml); class indices are the label files' first column.\n";
-  out += "path: " + YamlQuoted(dataset_root) + "\n";
+  if (dataset_root.empty()) {
+    out += "# No `path`: the dataset root is this file's folder, and train / val are relative to it.\n";
+  } else {
+    out += "path: " + YamlQuoted(dataset_root) + "\n";
+  }
   out += "train: " + YamlQuoted(train_list) + "\n";
   out += "val: " + YamlQuoted(val_list) + "\n";
   out += "nc: " + std::to_string(class_names.size()) + "\n";

@@ -340,7 +340,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
   try {
     for (const auto& d : {bop, gt, yolo / "labels", yolo / "images", clouds, root / "coco"}) fs::create_directories(d);
     CocoWriter coco;
-    std::vector<BopModelInfo> infos_auto, infos_gt;
+    std::vector<BopModel> models_auto, models_gt;
     std::vector<std::string> yolo_names;
     for (const auto& p : config_.parts) yolo_names.push_back(Upper(p));
     for (size_t k = 0; k < config_.parts.size(); ++k) coco.AddCategory(static_cast<int>(k) + 1, Upper(config_.parts[k]));
@@ -534,7 +534,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         const fs::path link = yolo / "images" / (stem + ".png");
         fs::remove(link);
         fs::create_symlink(fs::path("../../bop") / rgb_rel, link);
-        yolo_list << "images/" << stem << ".png\n";
+        yolo_list << "./images/" << stem << ".png\n";  // "./": relative to train.txt (dataset_export.h)
         storage_ms += MsSince(t0);
         ++samples;
       }
@@ -548,8 +548,18 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         WriteBopCameraJson((gt / "camera.json").string(), views.front().intrinsics_true, 0.1);
         camera_written = true;
       }
-      if (box.ok) infos_auto.push_back({part.obj_id, -box.size_m / 2, box.size_m, box.size_m.norm()});
-      infos_gt.push_back({part.obj_id, -size_true / 2, size_true, size_true.norm()});
+      // Object models in the labels' object frame: what the automatic pipeline knows (its refined 3D box,
+      // centred) and the part's exact shape, moved from the body frame to its geometric centre.
+      if (box.ok) models_auto.push_back({part.obj_id, BoxModelMesh(box.size_m)});
+      {
+        const sim::TriangleMesh exact = part.geometry->Mesh();
+        const Eigen::Isometry3d X_gc_body = X_body_gc.inverse();
+        BopModel m{part.obj_id, {}};
+        for (const auto& p : exact.vertices) m.mesh.vertices.push_back(X_gc_body * p);
+        for (const auto& n : exact.normals) m.mesh.normals.push_back(X_gc_body.linear() * n);
+        m.mesh.triangles = exact.triangles;
+        models_gt.push_back(std::move(m));
+      }
 
       // Thumbnails: the front view of the first parts and this part's worst image.
       for (const auto& v : views) {
@@ -584,8 +594,8 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         progress(s.str());
       }
     }
-    WriteBopModelsInfo((bop / "models_info.json").string(), infos_auto);
-    WriteBopModelsInfo((gt / "models_info.json").string(), infos_gt);
+    WriteBopModels(bop.string(), models_auto);
+    WriteBopModels(gt.string(), models_gt);
     coco.Write((root / "coco" / "annotations.json").string());
     {
       const std::string list = (yolo / "train.txt").string();
@@ -595,7 +605,9 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
       if (!f) throw std::runtime_error(list + ": cannot write");
       fs::rename(list + ".tmp", list);
     }
-    WriteYoloDataYaml((yolo / "data.yaml").string(), ".", "train.txt", "train.txt", yolo_names);
+    // No `path`: Ultralytics then roots the dataset at data.yaml's folder, wherever the dataset is moved
+    // (an absolute path written now would name the staging folder DIR.partial).
+    WriteYoloDataYaml((yolo / "data.yaml").string(), "", "train.txt", "train.txt", yolo_names);
     result.completed = true;
   } catch (const std::exception& e) {
     result.completed = false;

@@ -1,13 +1,16 @@
 // Tests of the dataset exporters: each output is read back the way its consumer would read it (JSON parser,
-// OpenCV's PNG reader, the YOLO line format, COCO polygons rasterised again) and compared with the input.
+// OpenCV's PNG reader, the YOLO line format and data.yaml resolution, COCO segmentations decoded by a port of
+// pycocotools' maskApi.c, object models parsed as bop_toolkit's load_ply does) and compared with the input.
 #include "scenarios/dataset_cell/export.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -17,6 +20,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "dataset_cell/coco_mask_api_port.h"
 
 namespace scenarios {
 namespace {
@@ -429,6 +434,8 @@ TEST(DatasetExport, UnwritablePathsThrowNamingThePath) {
   ExpectThrowContaining<std::runtime_error>([&] { BopSceneWriter w(options); }, file + "/train/000000");
   ExpectThrowContaining<std::runtime_error>([&] { WriteBopCameraJson(bad, TestIntrinsics(), 1.0); }, bad);
   ExpectThrowContaining<std::runtime_error>([&] { WriteBopModelsInfo(bad, {}); }, bad);
+  ExpectThrowContaining<std::runtime_error>(
+      [&] { WriteBopModels(file + "/sub", {{1, BoxModelMesh({0.1, 0.1, 0.1})}}); }, file + "/sub/models");
   CocoWriter coco;
   ExpectThrowContaining<std::runtime_error>([&] { coco.Write(bad); }, bad);
   ExpectThrowContaining<std::runtime_error>([&] { WriteYoloLabels(bad, 10, 10, {}); }, bad);
@@ -484,26 +491,229 @@ TEST(BopDatasetFiles, CameraAndModelsInfoInMillimetres) {
   EXPECT_THROW(WriteBopModelsInfo(dir + "/m.json", {zero_id}), std::invalid_argument);
 }
 
+// What bop_toolkit_lib/inout.py load_ply returns, parsed the way it parses: header lines by prefix ("element
+// vertex", "element face", another "element", "property" in the vertex section as (name, type), "property
+// list" in the face section with vertex_indices or vertex_index, "format", "end_header"), then one line of
+// whitespace-separated values per vertex and per face, faces triangles only. The types must be among those its
+// binary reader knows (float, double, int, uint, uchar), which the ASCII reader does not check.
+struct LoadedPly {
+  std::vector<Eigen::Vector3d> pts, normals;
+  std::vector<std::array<int, 3>> faces;
+};
+
+LoadedPly LoadPlyLikeBopToolkit(const std::string& path) {
+  const std::set<std::string> known_types = {"float", "double", "int", "uint", "uchar"};
+  std::istringstream in(ReadFile(path));
+  std::size_t n_pts = 0, n_faces = 0;
+  std::vector<std::pair<std::string, std::string>> pt_props;  // (name, type)
+  std::vector<std::string> face_props;
+  bool vertex_section = false, face_section = false, ascii = false, ended = false;
+  std::string line;
+  EXPECT_TRUE(std::getline(in, line) && line == "ply");
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> e;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) e.push_back(w);
+    auto starts = [&](const std::string& prefix) { return line.rfind(prefix, 0) == 0; };
+    if (starts("element vertex")) {
+      n_pts = std::stoul(e.back());
+      vertex_section = true, face_section = false;
+    } else if (starts("element face")) {
+      n_faces = std::stoul(e.back());
+      vertex_section = false, face_section = true;
+    } else if (starts("element")) {
+      vertex_section = face_section = false;
+    } else if (starts("property") && vertex_section) {
+      pt_props.emplace_back(e.back(), e[e.size() - 2]);
+      EXPECT_TRUE(known_types.count(e[e.size() - 2])) << line;
+    } else if (starts("property list") && face_section) {
+      EXPECT_TRUE(e.back() == "vertex_indices" || e.back() == "vertex_index") << line;
+      EXPECT_TRUE(known_types.count(e[2]) && known_types.count(e[3])) << line;
+      face_props.push_back(e.back());
+    } else if (starts("format")) {
+      ascii = line == "format ascii 1.0";
+    } else if (starts("end_header")) {
+      ended = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(ended && ascii) << path;
+  LoadedPly ply;
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < pt_props.size(); ++i) column[pt_props[i].first] = i;
+  EXPECT_TRUE(column.count("x") && column.count("y") && column.count("z"));
+  const bool normals = column.count("nx") && column.count("ny") && column.count("nz");
+  for (std::size_t i = 0; i < n_pts && std::getline(in, line); ++i) {
+    std::vector<double> v;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) v.push_back(std::stod(w));
+    EXPECT_EQ(v.size(), pt_props.size()) << line;
+    if (v.size() != pt_props.size()) return ply;
+    ply.pts.emplace_back(v[column["x"]], v[column["y"]], v[column["z"]]);
+    if (normals) ply.normals.emplace_back(v[column["nx"]], v[column["ny"]], v[column["nz"]]);
+  }
+  EXPECT_EQ(ply.pts.size(), n_pts);
+  EXPECT_EQ(face_props.size(), n_faces > 0 ? 1u : face_props.size());
+  for (std::size_t i = 0; i < n_faces && std::getline(in, line); ++i) {
+    std::vector<int> v;
+    std::istringstream words(line);
+    for (std::string w; words >> w;) v.push_back(std::stoi(w));
+    EXPECT_EQ(v.size(), 4u) << line;
+    EXPECT_EQ(v.empty() ? -1 : v[0], 3) << "only triangular faces are supported";
+    if (v.size() == 4) ply.faces.push_back({v[1], v[2], v[3]});
+  }
+  EXPECT_EQ(ply.faces.size(), n_faces);
+  std::string rest;
+  while (std::getline(in, line)) rest += line;
+  EXPECT_EQ(rest, "") << "data after the last face";
+  return ply;
+}
+
+// bop_toolkit misc.calc_pts_diameter, written independently of the exporter.
+double PointsDiameter(const std::vector<Eigen::Vector3d>& pts) {
+  double d = 0;
+  for (const auto& a : pts)
+    for (const auto& b : pts) d = std::max(d, (a - b).norm());
+  return d;
+}
+
+// A closed cylinder along z (rings of `n` at z = +-h/2, radius r, and the two cap centres), wound outwards.
+BopModelMesh CylinderMesh(double r, double h, int n) {
+  BopModelMesh m;
+  for (int ring = 0; ring < 2; ++ring)
+    for (int k = 0; k < n; ++k)
+      m.vertices.emplace_back(r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n), (ring ? 0.5 : -0.5) * h);
+  m.vertices.emplace_back(0, 0, -0.5 * h);
+  m.vertices.emplace_back(0, 0, 0.5 * h);
+  for (int k = 0; k < n; ++k) {
+    const int a = k, b = (k + 1) % n;
+    m.triangles.push_back({2 * n, b, a});
+    m.triangles.push_back({a, b, n + b});
+    m.triangles.push_back({a, n + b, n + a});
+    m.triangles.push_back({2 * n + 1, n + a, n + b});
+  }
+  return m;
+}
+
+// Signed volume by the divergence theorem: positive for a closed mesh wound outwards.
+double SignedVolume(const BopModelMesh& m) {
+  double v = 0;
+  for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6;
+  return v;
+}
+
+TEST(BopModels, BoxMeshIsClosedWoundOutwardsWithCornerNormals) {
+  const Eigen::Vector3d size(0.0459, 0.0145, 0.0338);
+  const BopModelMesh box = BoxModelMesh(size);
+  ASSERT_EQ(box.vertices.size(), 8u);
+  ASSERT_EQ(box.triangles.size(), 12u);
+  ASSERT_EQ(box.normals.size(), 8u);
+  EXPECT_NEAR(SignedVolume(box), size.prod(), 1e-18);
+  std::map<std::pair<int, int>, int> edges;  // closed: every directed edge once, and its reverse once
+  for (const auto& t : box.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+  EXPECT_EQ(edges.size(), 36u);
+  for (const auto& [e, count] : edges) EXPECT_TRUE(count == 1 && edges.count({e.second, e.first})) << e.first;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_LT((box.vertices[i].cwiseAbs() - size / 2).cwiseAbs().maxCoeff(), 1e-15) << i;
+    EXPECT_LT((box.normals[i] - box.vertices[i].cwiseSign() / std::sqrt(3.0)).norm(), 1e-15) << i;
+  }
+  EXPECT_THROW(BoxModelMesh({0.1, -0.1, 0.1}), std::invalid_argument);
+}
+
+TEST(BopModels, DiameterIsTheFarthestPairOfVerticesNotTheBoxDiagonal) {
+  // A box: its diagonal. A cylinder (an even number of segments has opposite rim vertices): sqrt(h^2 + d^2).
+  const Eigen::Vector3d size(0.0146, 0.0117, 0.0087);
+  const BopModelInfo box = BopModelInfoOfMesh(3, BoxModelMesh(size));
+  EXPECT_EQ(box.obj_id, 3);
+  EXPECT_NEAR(box.diameter_m, size.norm(), 1e-15);
+  EXPECT_LT((box.min_m + size / 2).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((box.size_m - size).cwiseAbs().maxCoeff(), 1e-15);
+  const double r = 0.0026, h = 0.0025;
+  const BopModelInfo cyl = BopModelInfoOfMesh(1, CylinderMesh(r, h, 64));
+  EXPECT_NEAR(cyl.diameter_m, std::hypot(h, 2 * r), 1e-15);
+  EXPECT_LT((cyl.size_m - Eigen::Vector3d(2 * r, 2 * r, h)).cwiseAbs().maxCoeff(), 1e-15);
+  // Its bounding-box diagonal, the old models_info diameter, is sqrt(h^2 + 2 d^2).
+  EXPECT_GT(cyl.size_m.norm(), 1.1 * cyl.diameter_m);
+  // A regular tetrahedron in the cube [-1, 1]^3: the diameter is an edge, 2 sqrt(2), not the cube's 2 sqrt(3).
+  BopModelMesh tet;
+  tet.vertices = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  tet.triangles = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  const BopModelInfo t = BopModelInfoOfMesh(4, tet);
+  EXPECT_NEAR(t.diameter_m, 2 * std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(t.min_m, Eigen::Vector3d(-1, -1, -1));
+  EXPECT_EQ(t.size_m, Eigen::Vector3d(2, 2, 2));
+  EXPECT_NEAR(PointsDiameter(tet.vertices), t.diameter_m, 1e-15);
+  EXPECT_THROW(BopModelInfoOfMesh(1, BopModelMesh{}), std::invalid_argument);
+}
+
+TEST(BopModels, PlyAndModelsInfoReadBackAsBopToolkitReadsThem) {
+  const std::string root = TempDir("bop_models");
+  const Eigen::Vector3d size(0.0459, 0.0145, 0.0338);
+  BopModelMesh cylinder = CylinderMesh(0.0026, 0.0025, 64);  // no normals: written without nx ny nz
+  for (auto& v : cylinder.vertices) v += Eigen::Vector3d(0.009, 0.001, 0.01565);  // off-centre, as in a part
+  WriteBopModels(root, {{7, BoxModelMesh(size)}, {2, cylinder}});
+  EXPECT_EQ(FilesUnder(root), (std::set<std::string>{"models/models_info.json", "models/obj_000002.ply",
+                                                     "models/obj_000007.ply"}));
+  const std::string header = ReadFile(root + "/models/obj_000007.ply").substr(0, 300);
+  EXPECT_EQ(header.substr(0, header.find("end_header")),
+            "ply\nformat ascii 1.0\ncomment object model in millimetres (BOP)\nelement vertex 8\n"
+            "property float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+            "property float nz\nelement face 12\nproperty list uchar int vertex_indices\n");
+
+  const json info = json::parse(ReadFile(root + "/models/models_info.json"));
+  ASSERT_EQ(info.size(), 2u);
+  for (const auto& [obj_id, mesh] : std::vector<std::pair<int, BopModelMesh>>{{7, BoxModelMesh(size)}, {2, cylinder}}) {
+    SCOPED_TRACE("obj_id " + std::to_string(obj_id));
+    const LoadedPly ply = LoadPlyLikeBopToolkit(root + "/models/" + cv::format("obj_%06d.ply", obj_id));
+    ASSERT_EQ(ply.pts.size(), mesh.vertices.size());
+    ASSERT_EQ(ply.normals.size(), mesh.normals.size());
+    for (std::size_t i = 0; i < ply.pts.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        // Millimetres; the text reads back as exactly the float nearest to the value.
+        EXPECT_EQ(float(ply.pts[i][k]), float(1000.0 * mesh.vertices[i][k])) << i;
+        EXPECT_NEAR(ply.pts[i][k], 1000.0 * mesh.vertices[i][k], 1e-5) << i;
+        if (!ply.normals.empty()) {
+          EXPECT_EQ(float(ply.normals[i][k]), float(mesh.normals[i][k])) << i;
+        }
+      }
+    EXPECT_EQ(ply.faces, mesh.triangles);
+    // models_info.json as calc_model_info.py would compute it from the PLY (float vertices: 1e-4 mm).
+    const json& m = info.at(std::to_string(obj_id));
+    EXPECT_EQ(m.size(), 7u);
+    Eigen::Vector3d lo = ply.pts[0], hi = lo;
+    for (const auto& p : ply.pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    EXPECT_NEAR(m.at("diameter").get<double>(), PointsDiameter(ply.pts), 1e-4);
+    const char* axes[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(m.at(std::string("min_") + axes[k]).get<double>(), lo[k], 1e-4);
+      EXPECT_NEAR(m.at(std::string("size_") + axes[k]).get<double>(), hi[k] - lo[k], 1e-4);
+    }
+  }
+  EXPECT_NEAR(info.at("7").at("diameter").get<double>(), 1000.0 * size.norm(), 1e-9);
+
+  // Everything is checked before anything is written.
+  const std::string bad_root = TempDir("bop_models_bad");
+  BopModelMesh bad_index = BoxModelMesh(size);
+  bad_index.triangles[3][1] = 8;
+  ExpectThrowContaining<std::invalid_argument>(
+      [&] { WriteBopModels(bad_root, {{1, BoxModelMesh(size)}, {2, bad_index}}); }, "vertex index 8");
+  BopModelMesh few_normals = BoxModelMesh(size);
+  few_normals.normals.pop_back();
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, few_normals}}); }, "7 normals");
+  BopModelMesh nan_vertex = BoxModelMesh(size);
+  nan_vertex.vertices[2].y() = std::nan("");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, nan_vertex}}); }, "not finite");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{1, cylinder}, {1, cylinder}}); },
+                                               "duplicate obj_id");
+  ExpectThrowContaining<std::invalid_argument>([&] { WriteBopModels(bad_root, {{0, cylinder}}); }, "obj_id");
+  EXPECT_TRUE(FilesUnder(bad_root).empty());
+  EXPECT_FALSE(fs::exists(bad_root + "/models"));
+}
+
 // ------------------------------------------------------------------------------------------------------------
 // COCO.
-
-double Iou(const cv::Mat& a, const cv::Mat& b) {
-  return double(cv::countNonZero(a & b)) / std::max(1, cv::countNonZero(a | b));
-}
-
-cv::Mat DecodeUncompressedRle(const json& rle) {
-  const int h = rle.at("size")[0].get<int>(), w = rle.at("size")[1].get<int>();
-  cv::Mat mask = cv::Mat::zeros(h, w, CV_8UC1);
-  long at = 0;
-  bool on = false;
-  for (const json& run : rle.at("counts")) {
-    for (long k = 0; k < run.get<long>(); ++k, ++at)
-      if (on) mask.at<uchar>(static_cast<int>(at % h), static_cast<int>(at / h)) = 255;
-    on = !on;
-  }
-  EXPECT_EQ(at, long(h) * w);
-  return mask;
-}
 
 TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   const int W = 80, H = 60;
@@ -519,9 +729,12 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   cv::rectangle(two, cv::Rect(2, 48, 10, 10), 1, cv::FILLED);  // nonzero, not only 255
   cv::ellipse(two, {50, 52}, {12, 5}, 20.0, 0.0, 360.0, 1, cv::FILLED);
   masks.push_back(two);
-  cv::Mat line = cv::Mat::zeros(H, W, CV_8UC1);  // one pixel thin: no polygon, RLE instead
+  cv::Mat line = cv::Mat::zeros(H, W, CV_8UC1);  // one pixel thin: a polygon all the same
   cv::line(line, {70, 2}, {78, 2}, 255);
   masks.push_back(line);
+  cv::Mat ring = cv::Mat::zeros(H, W, CV_8UC1);  // a hole: RLE
+  cv::circle(ring, {60, 30}, 8, 255, 3);
+  masks.push_back(ring);
 
   CocoWriter coco;
   coco.AddCategory(1, "usb_c");
@@ -535,6 +748,7 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   coco.AddAnnotation(im1, 7, masks[1]);
   coco.AddAnnotation(im2, 1, masks[2]);
   coco.AddAnnotation(im2, 7, masks[3]);
+  coco.AddAnnotation(im2, 1, masks[4]);
   const std::array<double, 4> given{38.5, 4.0, 33.0, 42.0};
   coco.AddAnnotation(im2, 7, masks[1], given);
   EXPECT_THROW(coco.AddAnnotation(3, 1, masks[0]), std::invalid_argument);
@@ -560,7 +774,7 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
   EXPECT_EQ(j.at("categories")[0].at("supercategory").get<std::string>(), "connector");
 
   const json& anns = j.at("annotations");
-  ASSERT_EQ(anns.size(), 5u);
+  ASSERT_EQ(anns.size(), 6u);
   for (std::size_t i = 0; i < anns.size(); ++i) {
     SCOPED_TRACE("annotation " + std::to_string(i));
     const json& a = anns[i];
@@ -568,42 +782,241 @@ TEST(CocoWriter, AnnotationsMatchTheirMasks) {
     EXPECT_TRUE(image_ids.count(a.at("image_id").get<int>()));
     EXPECT_TRUE(category_ids.count(a.at("category_id").get<int>()));
     EXPECT_EQ(a.at("iscrowd").get<int>(), 0);
-    const cv::Mat mask = masks[i < 4 ? i : 1] != 0;
+    const cv::Mat mask = masks[i < 5 ? i : 1] != 0;
     EXPECT_DOUBLE_EQ(a.at("area").get<double>(), cv::countNonZero(mask));
     ASSERT_EQ(a.at("bbox").size(), 4u);
     for (const json& v : a.at("bbox")) EXPECT_TRUE(v.is_number_float());
     const std::vector<double> bbox = a.at("bbox").get<std::vector<double>>();
-    if (i == 4) {
+    if (i == 5) {
       EXPECT_EQ(bbox, std::vector<double>(given.begin(), given.end()));
     } else {
       const std::array<int, 4> e = ExtremesBox(mask);
       EXPECT_EQ(bbox, (std::vector<double>{double(e[0]), double(e[1]), double(e[2]), double(e[3])}));
     }
 
+    // pycocotools decodes exactly the mask; polygons unless there is a hole.
     const json& seg = a.at("segmentation");
-    cv::Mat raster;
-    if (i == 3) {
-      ASSERT_TRUE(seg.is_object()) << "a one-pixel line has no polygon: RLE";
-      EXPECT_EQ(seg.at("size"), (json{H, W}));
-      raster = DecodeUncompressedRle(seg);
-      EXPECT_EQ(cv::countNonZero(raster != mask), 0);
+    const cv::Mat decoded = coco_port::AnnToMask(seg, H, W);
+    EXPECT_EQ(cv::countNonZero(decoded != mask), 0);
+    EXPECT_EQ(seg.is_object(), i == 4);
+    if (seg.is_array()) {
+      EXPECT_EQ(seg.size(), i == 2 ? 2u : 1u);
+    }
+  }
+}
+
+// Independent of the writer: does some background pixel not reach the image's outside through 8-connected
+// background?
+bool HasHole(const cv::Mat& mask) {
+  const int H = mask.rows + 2, W = mask.cols + 2;
+  auto bg = [&](int r, int c) {
+    return r == 0 || c == 0 || r == H - 1 || c == W - 1 || mask.at<uchar>(r - 1, c - 1) == 0;
+  };
+  std::vector<char> seen(std::size_t(H) * W, 0);
+  std::deque<std::pair<int, int>> queue{{0, 0}};
+  seen[0] = 1;
+  while (!queue.empty()) {
+    const auto [r, c] = queue.front();
+    queue.pop_front();
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int rr = r + dr, cc = c + dc;
+        if (rr < 0 || cc < 0 || rr >= H || cc >= W || seen[std::size_t(rr) * W + cc] || !bg(rr, cc)) continue;
+        seen[std::size_t(rr) * W + cc] = 1;
+        queue.emplace_back(rr, cc);
+      }
+  }
+  for (int r = 1; r < H - 1; ++r)
+    for (int c = 1; c < W - 1; ++c)
+      if (bg(r, c) && !seen[std::size_t(r) * W + c]) return true;
+  return false;
+}
+
+// Masks that break boundary tracers: single pixels in the corners, lines one pixel thin (straight and
+// diagonal, 8-connected only), pixels touching only at corners (a checkerboard, a ring with a diagonal gap),
+// holes (with an island inside one), the whole image, shapes on the border, spirals and combs.
+std::vector<cv::Mat> AdversarialMasks() {
+  std::vector<cv::Mat> out;
+  auto blank = [](int h, int w) { return cv::Mat(cv::Mat::zeros(h, w, CV_8UC1)); };
+  for (const cv::Size sz : {cv::Size(1, 1), cv::Size(1, 9), cv::Size(9, 1), cv::Size(64, 48)}) {
+    const int h = sz.height, w = sz.width;
+    for (const cv::Point p : {cv::Point(0, 0), cv::Point(w - 1, 0), cv::Point(0, h - 1), cv::Point(w - 1, h - 1),
+                              cv::Point(w / 2, h / 2)}) {
+      cv::Mat m = blank(h, w);
+      m.at<uchar>(p) = 255;
+      out.push_back(m);
+    }
+    out.push_back(cv::Mat(h, w, CV_8UC1, cv::Scalar(255)));  // the whole image
+  }
+  const int H = 48, W = 64;
+  cv::Mat m = blank(H, W);
+  cv::line(m, {0, 0}, {W - 1, 0}, 255);  // along the top border
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {W - 1, 0}, {W - 1, H - 1}, 255);  // along the right border
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {3, 5}, {40, 42}, 255, 1, cv::LINE_8);  // diagonal: pixels touching at corners only
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::line(m, {60, 2}, {10, 45}, 255, 1, cv::LINE_8);  // anti-diagonal, steps of two slopes
+  out.push_back(m.clone());
+  m = blank(H, W);
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) m.at<uchar>(r, c) = (r + c) % 2 ? 255 : 0;  // checkerboard
+  out.push_back(m.clone());
+  m = blank(H, W);
+  cv::rectangle(m, cv::Rect(10, 10, 9, 9), 255, 1);  // a square ring: a hole
+  out.push_back(m.clone());
+  m.at<uchar>(14, 14) = 255;  // an island inside the hole
+  out.push_back(m.clone());
+  m = blank(H, W);  // a 3 x 3 ring with one corner missing: its centre meets the outside diagonally
+  for (const cv::Point p : {cv::Point(20, 20), cv::Point(21, 20), cv::Point(22, 20), cv::Point(20, 21),
+                            cv::Point(22, 21), cv::Point(20, 22), cv::Point(21, 22)})
+    m.at<uchar>(p) = 255;
+  out.push_back(m.clone());
+  m = blank(H, W);  // two blocks touching at one corner, and a pixel pair likewise
+  cv::rectangle(m, cv::Rect(5, 5, 4, 4), 255, cv::FILLED);
+  cv::rectangle(m, cv::Rect(9, 9, 4, 4), 255, cv::FILLED);
+  m.at<uchar>(30, 30) = m.at<uchar>(31, 31) = 255;
+  out.push_back(m.clone());
+  m = blank(H, W);  // a U open to the bottom border
+  cv::rectangle(m, cv::Rect(20, 20, 20, H - 20), 255, cv::FILLED);
+  cv::rectangle(m, cv::Rect(24, 24, 12, H - 24), 0, cv::FILLED);
+  out.push_back(m.clone());
+  m = blank(H, W);  // a comb: one-pixel teeth one pixel apart
+  cv::rectangle(m, cv::Rect(4, 30, 41, 3), 255, cv::FILLED);
+  for (int c = 4; c < 45; c += 2) cv::line(m, {c, 10}, {c, 29}, 255);
+  out.push_back(m.clone());
+  m = blank(H, W);  // a square spiral, one pixel wide with one-pixel gaps
+  {
+    int x0 = 2, y0 = 2, x1 = W - 3, y1 = H - 3;
+    while (x0 < x1 && y0 < y1) {
+      cv::line(m, {x0, y0}, {x1, y0}, 255);
+      cv::line(m, {x1, y0}, {x1, y1}, 255);
+      cv::line(m, {x1, y1}, {x0, y1}, 255);
+      cv::line(m, {x0, y1}, {x0, y0 + 2}, 255);
+      cv::line(m, {x0, y0 + 2}, {x0 + 2, y0 + 2}, 255);
+      x0 += 2, y0 += 2, x1 -= 2, y1 -= 2;
+    }
+  }
+  out.push_back(m.clone());
+  return out;
+}
+
+// Random masks: noise of every density (many components, holes), unions of filled and outlined shapes, and
+// random star polygons (concave, self-touching), on images from 1 x 1 to 64 x 48.
+std::vector<cv::Mat> RandomMasks(int count) {
+  cv::RNG rng(20261218);
+  std::vector<cv::Mat> out;
+  while (static_cast<int>(out.size()) < count) {
+    const int kind = rng.uniform(0, 3);
+    const int h = rng.uniform(1, 49), w = rng.uniform(1, 65);
+    cv::Mat m = cv::Mat::zeros(h, w, CV_8UC1);
+    if (kind == 0) {
+      const double density = rng.uniform(0.02, 0.98);
+      for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) m.at<uchar>(r, c) = rng.uniform(0.0, 1.0) < density ? 255 : 0;
+    } else if (kind == 1) {
+      for (int n = rng.uniform(1, 6); n > 0; --n) {
+        const cv::Point c(rng.uniform(-3, w + 3), rng.uniform(-3, h + 3));
+        const int thickness = rng.uniform(0, 3) == 0 ? 1 : cv::FILLED;
+        switch (rng.uniform(0, 4)) {
+          case 0: cv::circle(m, c, rng.uniform(0, 15), 255, thickness); break;
+          case 1: cv::rectangle(m, cv::Rect(c.x, c.y, rng.uniform(1, 20), rng.uniform(1, 20)), 255, thickness); break;
+          case 2:
+            cv::ellipse(m, c, {rng.uniform(1, 20), rng.uniform(1, 8)}, rng.uniform(0.0, 180.0), 0, 360, 255, thickness);
+            break;
+          default: cv::line(m, c, {rng.uniform(0, w), rng.uniform(0, h)}, 255, rng.uniform(1, 3)); break;
+        }
+      }
+    } else {
+      std::vector<cv::Point> star;
+      const cv::Point2d centre(rng.uniform(0.0, double(w)), rng.uniform(0.0, double(h)));
+      const int n = rng.uniform(3, 14);
+      for (int k = 0; k < n; ++k) {
+        const double a = 2 * M_PI * (k + rng.uniform(0.0, 0.9)) / n, radius = rng.uniform(0.5, 0.7 * std::max(h, w));
+        star.emplace_back(cvRound(centre.x + radius * std::cos(a)), cvRound(centre.y + radius * std::sin(a)));
+      }
+      cv::fillPoly(m, std::vector<std::vector<cv::Point>>{star}, 255, rng.uniform(0, 2) ? cv::LINE_8 : cv::LINE_4);
+    }
+    if (cv::countNonZero(m) > 0) out.push_back(m);
+  }
+  return out;
+}
+
+TEST(CocoWriter, SegmentationDecodesWithPycocotoolsToExactlyTheMask) {
+  std::vector<cv::Mat> masks = AdversarialMasks();
+  const std::size_t adversarial = masks.size();
+  for (const cv::Mat& m : RandomMasks(1500)) masks.push_back(m);
+  CocoWriter coco;
+  coco.AddCategory(1, "part");
+  for (const cv::Mat& m : masks) coco.AddAnnotation(coco.AddImage("x.png", m.cols, m.rows), 1, m);
+  const std::string path = TempDir("coco_exact") + "/annotations.json";
+  coco.Write(path);
+  const json anns = json::parse(ReadFile(path)).at("annotations");
+  ASSERT_EQ(anns.size(), masks.size());
+  int polygons = 0, rles = 0, holes = 0;
+  for (std::size_t i = 0; i < masks.size(); ++i) {
+    SCOPED_TRACE((i < adversarial ? "adversarial mask " : "random mask ") + std::to_string(i));
+    const cv::Mat& mask = masks[i];
+    const json& seg = anns[i].at("segmentation");
+    cv::Mat decoded;
+    try {
+      decoded = coco_port::AnnToMask(seg, mask.rows, mask.cols);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "pycocotools would not decode it: " << e.what();
       continue;
     }
-    ASSERT_TRUE(seg.is_array());
-    EXPECT_EQ(seg.size(), i == 2 ? 2u : 1u);
-    std::vector<std::vector<cv::Point>> polygons;
-    for (const json& poly : seg) {
-      ASSERT_EQ(poly.size() % 2, 0u);
-      ASSERT_GE(poly.size(), 6u);
-      std::vector<cv::Point> pts;
-      for (std::size_t k = 0; k < poly.size(); k += 2)
-        pts.emplace_back(cvRound(poly[k].get<double>()), cvRound(poly[k + 1].get<double>()));
-      polygons.push_back(pts);
+    ASSERT_EQ(cv::countNonZero(decoded != mask), 0) << seg.dump().substr(0, 400);
+    EXPECT_EQ(anns[i].at("area").get<double>(), cv::countNonZero(decoded));
+    // Polygons wherever they can carry the mask; their vertices are pixel corners, joined by axis-parallel
+    // edges, inside [0, w] x [0, h].
+    const bool hole = HasHole(mask);
+    holes += hole;
+    EXPECT_EQ(seg.is_object(), hole);
+    if (seg.is_object()) {
+      ++rles;
+      continue;
     }
-    raster = cv::Mat::zeros(H, W, CV_8UC1);
-    cv::fillPoly(raster, polygons, 255);
-    EXPECT_GT(Iou(raster, mask), 0.9);
+    ++polygons;
+    for (const json& poly : seg) {
+      const std::size_t n = poly.size() / 2;
+      ASSERT_GE(n, 4u);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double x = poly[2 * k].get<double>(), y = poly[2 * k + 1].get<double>();
+        const double xn = poly[2 * ((k + 1) % n)].get<double>(), yn = poly[2 * ((k + 1) % n) + 1].get<double>();
+        EXPECT_TRUE(x == std::floor(x) && y == std::floor(y) && x >= 0 && y >= 0 && x <= mask.cols && y <= mask.rows);
+        EXPECT_TRUE((x == xn) != (y == yn)) << "edge " << k << " is not axis-parallel or has no length";
+      }
+    }
   }
+  // Both forms were exercised, and most masks came out as polygons.
+  EXPECT_GT(rles, 50);
+  EXPECT_GT(polygons, 900);
+  EXPECT_EQ(rles, holes);
+}
+
+// What the exporter wrote before: cv::findContours polygons run through the boundary pixels' centres, but
+// rleFrPoly takes vertices for pixel corners, so a 10 x 10 square decodes as 9 x 9 (and a one-pixel line as
+// nothing at all). The port must see that, or the test above would prove nothing.
+TEST(CocoWriter, PycocotoolsPortDecodesCentreTracedPolygonsAPixelShort) {
+  cv::Mat square = cv::Mat::zeros(30, 40, CV_8UC1);
+  cv::rectangle(square, cv::Rect(12, 7, 10, 10), 255, cv::FILLED);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(square.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
+  ASSERT_EQ(contours.size(), 1u);
+  json centre_traced = json::array({json::array()});
+  for (const cv::Point& p : contours[0]) {
+    centre_traced[0].push_back(double(p.x));
+    centre_traced[0].push_back(double(p.y));
+  }
+  const cv::Mat decoded = coco_port::AnnToMask(centre_traced, 30, 40);
+  EXPECT_EQ(cv::countNonZero(decoded), 81);
+  EXPECT_EQ(cv::countNonZero(decoded & square), 81);  // rows 7..15, columns 12..20: one row and column lost
+  // Corner-traced, the same square is exact.
+  const cv::Mat exact = coco_port::AnnToMask(json::array({{12, 7, 22, 7, 22, 17, 12, 17}}), 30, 40);
+  EXPECT_EQ(cv::countNonZero(exact != square), 0);
 }
 
 // ------------------------------------------------------------------------------------------------------------
@@ -665,6 +1078,54 @@ TEST(Yolo, DataYaml) {
             "  0: \"usb_c\"\n"
             "  1: \"rj45: \\\"shielded\\\"\"\n");
   EXPECT_THROW(WriteYoloDataYaml(dir + "/e.yaml", "/d", "t", "v", {}), std::invalid_argument);
+  // A relative path is read under Ultralytics' datasets_dir, not beside the file: refused.
+  ExpectThrowContaining<std::invalid_argument>(
+      [&] { WriteYoloDataYaml(dir + "/r.yaml", ".", "train.txt", "train.txt", {"a"}); }, "datasets_dir");
+  EXPECT_FALSE(fs::exists(dir + "/r.yaml"));
+}
+
+// The dataset cell's form: no `path`, so check_det_dataset roots the dataset at the data.yaml's folder
+// (path = Path(yaml_file).parent) and resolves train / val against it; list lines starting with "./" are
+// then relative to the list (get_img_files: x.replace("./", parent)). Emulated here on the written files.
+TEST(Yolo, DataYamlWithoutPathResolvesBesideTheFile) {
+  const std::string dir = TempDir("yolo_relocatable");
+  fs::create_directories(dir + "/images");
+  fs::create_directories(dir + "/labels");
+  cv::imwrite(dir + "/images/000001_000000.png", cv::Mat::zeros(12, 16, CV_8UC3));
+  WriteYoloLabels(dir + "/labels/000001_000000.txt", 16, 12, {{0, 2, 3, 4, 5}});
+  WriteFile(dir + "/train.txt", "./images/000001_000000.png\n");
+  WriteYoloDataYaml(dir + "/data.yaml", "", "train.txt", "train.txt", {"A0", "F"});
+  const std::string yaml = ReadFile(dir + "/data.yaml");
+  EXPECT_EQ(yaml,
+            "# YOLO dataset (Ultralytics data.yaml); class indices are the label files' first column.\n"
+            "# No `path`: the dataset root is this file's folder, and train / val are relative to it.\n"
+            "train: \"train.txt\"\n"
+            "val: \"train.txt\"\n"
+            "nc: 2\n"
+            "names:\n"
+            "  0: \"A0\"\n"
+            "  1: \"F\"\n");
+  EXPECT_EQ(yaml.find("\npath:"), std::string::npos);
+
+  // Move the dataset: it still resolves, as nothing in it names where it was written.
+  const std::string moved = TempDir("yolo_relocatable_moved") + "/dataset";
+  fs::rename(dir, moved);
+  const fs::path root = fs::path(moved + "/data.yaml").parent_path();
+  const fs::path list = root / "train.txt";
+  ASSERT_TRUE(fs::is_regular_file(list));
+  std::istringstream lines(ReadFile(list.string()));
+  int images = 0;
+  for (std::string line; std::getline(lines, line); ++images) {
+    ASSERT_EQ(line.rfind("./", 0), 0u) << line;
+    const std::string image = (root / line.substr(2)).string();
+    EXPECT_TRUE(fs::is_regular_file(image)) << image;
+    // img2label_paths: /images/ -> /labels/, extension -> .txt
+    std::string label = image;
+    label.replace(label.rfind("/images/"), 8, "/labels/");
+    label = label.substr(0, label.rfind('.')) + ".txt";
+    EXPECT_EQ(ReadYoloLabels(label, 16, 12).size(), 1u) << label;
+  }
+  EXPECT_EQ(images, 1);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Writers for synthetic training datasets in the formats other tools read (shared/CONVENTIONS.md, Outputs):
-// BOP scenes and camera / models_info files (bop_toolkit docs/bop_datasets_format.md), COCO instance
-// annotations (cocodataset.org "Data format", object detection) and YOLO text labels with their data.yaml.
+// BOP scenes, camera.json and object models (bop_toolkit docs/bop_datasets_format.md; models read as
+// bop_toolkit_lib/inout.py load_ply does), COCO instance annotations (cocodataset.org "Data format", decoded
+// as pycocotools' common/maskApi.c does) and YOLO text labels with their data.yaml (Ultralytics
+// ultralytics/data/utils.py check_det_dataset).
 #pragma once
 
 #include <array>
@@ -104,6 +106,35 @@ struct BopModelInfo {
 };
 void WriteBopModelsInfo(const std::string& path, const std::vector<BopModelInfo>& models);
 
+// An object model: a triangle mesh in the object frame of the BOP labels (cam_R_m2c / cam_t_m2c map it into
+// the camera), metres.
+struct BopModelMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3d> normals;       // unit, one per vertex; or empty: written without nx ny nz
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise seen from outside
+};
+// A box of `size_m` centred on the origin, axes along the frame: 8 vertices (normals along the diagonals),
+// 12 triangles.
+BopModelMesh BoxModelMesh(const Eigen::Vector3d& size_m);
+// bop_toolkit's calc_model_info.py from the vertices: min and size of their bounding box, and the diameter as
+// misc.calc_pts_diameter computes it, the largest distance between two vertices (exact, all pairs). Throws
+// std::invalid_argument for a mesh without vertices.
+BopModelInfo BopModelInfoOfMesh(int obj_id, const BopModelMesh& mesh);
+// An ASCII PLY in mm: `element vertex` with float x y z [nx ny nz], `element face` with `list uchar int
+// vertex_indices`, the types and names bop_toolkit's load_ply reads (it knows float, double, int, uint and
+// uchar, and triangles only). Numbers are the shortest text that reads back as the same float. Throws
+// std::invalid_argument on non-finite values, indices out of range or a normals count that is neither 0 nor
+// the vertex count.
+void WriteBopModelPly(const std::string& path, const BopModelMesh& mesh);
+struct BopModel {
+  int obj_id = 0;  // >= 1, unique
+  BopModelMesh mesh;
+};
+// DATASET/models/obj_%06d.ply per model and DATASET/models/models_info.json from their vertices
+// (BopModelInfoOfMesh): where bop_toolkit's dataset_params (model_tpath, models_info_path) looks. Every model
+// is checked before any file is written.
+void WriteBopModels(const std::string& dataset_root, const std::vector<BopModel>& models);
+
 // The bounding box of the nonzero pixels of a CV_8UC1 mask, in the convention above.
 std::array<int, 4> BopBboxFromMask(const cv::Mat& mask);
 
@@ -125,10 +156,16 @@ class CocoWriter {
   int AddImage(const std::string& file_name, int width, int height);  // returns the image id (1-based)
   // mask: CV_8UC1 of the image's size, nonzero = object; it must not be empty (std::invalid_argument, as for an
   // unknown image or category). bbox from the mask's extreme pixels when omitted; area = mask pixel count;
-  // segmentation = polygons [x1, y1, x2, y2, ...] through the boundary pixel centres of the mask's outer
-  // contours (cv::findContours, CHAIN_APPROX_SIMPLE, polygons of >= 3 points; holes are not cut out), or an
-  // uncompressed RLE {"counts", "size": [h, w]} (column-major, as pycocotools) when no contour gives a
-  // polygon (masks one pixel thin). iscrowd = 0.
+  // iscrowd = 0. The segmentation decodes with pycocotools (COCO.annToMask: maskApi.c rleFrPoly per polygon,
+  // merged) to exactly this mask, so area and segmentation agree:
+  //  - polygons [x1, y1, x2, y2, ...], one per 4-connected component, tracing its outer boundary along the
+  //    pixel edges, vertices at pixel corners (pixel (r, c) is the square [c, c + 1] x [r, r + 1]: rleFrPoly
+  //    reads vertices as corners, so a polygon through pixel centres would lose half a pixel all round),
+  //    only where the boundary turns. rleFrPoly fills by crossings of each column's centre line, which such
+  //    a polygon meets exactly at the component's top and bottom pixel edges;
+  //  - an uncompressed RLE {"counts", "size": [h, w]} (column-major runs starting with background, as
+  //    pycocotools) when the mask has a hole (background not 8-connected to the image's outside), which an
+  //    outer boundary cannot carry.
   void AddAnnotation(int image_id, int category_id, const cv::Mat& mask,
                      std::optional<std::array<double, 4>> bbox = std::nullopt);
   void Write(const std::string& path) const;  // {"info", "licenses", "images", "annotations", "categories"}
@@ -155,8 +192,15 @@ struct YoloBox {
 void WriteYoloLabels(const std::string& path, int image_width, int image_height, const std::vector<YoloBox>& boxes);
 // Back to pixels. Throws std::runtime_error naming the file and line on anything but five numbers a line.
 std::vector<YoloBox> ReadYoloLabels(const std::string& path, int image_width, int image_height);
-// Ultralytics data.yaml: path (dataset_root), train / val (image folders or list files relative to it), nc,
-// and names as {index: name}.
+// Ultralytics data.yaml: path (dataset_root; omitted when empty), train / val (image folders or list files),
+// nc, and names as {index: name}. Ultralytics' check_det_dataset roots the dataset at `path` when given (a
+// relative one under its DATASETS_DIR setting, or the working directory, never beside the file) and, without
+// `path`, at the data.yaml's own folder; train and val are then read relative to that root. So a relocatable
+// dataset omits `path` and names its lists relative to the data.yaml (std::invalid_argument for a relative
+// dataset_root). Ultralytics since PR #20607 (8.3.134, May 2025) finds that folder for any data= argument;
+// older ones put the folder of a relative data= argument under DATASETS_DIR too (issue #9503): give them the
+// data.yaml's absolute path. A list file's lines are relative to the list's folder only when they start with
+// "./" (ultralytics/data/base.py get_img_files); others are relative to the trainer's working directory.
 void WriteYoloDataYaml(const std::string& path, const std::string& dataset_root, const std::string& train_list,
                        const std::string& val_list, const std::vector<std::string>& class_names);
 
