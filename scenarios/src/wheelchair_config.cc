@@ -327,7 +327,7 @@ const std::vector<std::string>& WheelchairMetricNames() {
       for (const char* m : {"precision", "recall", "iou_mean", "iou_median", "iou_std", "share_iou_above_half",
                             "detections", "depth_median_cm", "depth_mean_cm", "depth_std_cm", "depth_median_pct",
                             "depth_mean_pct", "depth_std_pct", "centre_depth_median_cm", "centre_depth_mean_cm",
-                            "mota", "id_switches", "fragmentations", "map_error_mean_m", "map_error_max_m",
+                            "mota", "id_switches", "fragmentations", "idf1", "map_error_mean_m", "map_error_max_m",
                             "map_horizontal_error_mean_m", "map_horizontal_error_max_m", "map_phantoms"}) {
         n.push_back(std::string(cls) + "_" + m);
       }
@@ -335,7 +335,8 @@ const std::vector<std::string>& WheelchairMetricNames() {
     for (const char* m :
          {"depth_samples", "depth_mean_distance_m", "depth_median_cm", "depth_mean_cm", "depth_std_cm",
           "depth_median_pct", "depth_mean_pct", "depth_std_pct", "centre_depth_median_cm", "centre_depth_mean_cm",
-          "centre_depth_median_pct", "centre_depth_mean_pct", "mota", "motp_iou", "id_switches", "fragmentations",
+          "centre_depth_median_pct", "centre_depth_mean_pct", "mota", "motp_iou", "motp_iou_distance", "id_switches",
+          "fragmentations", "idf1",
           "map_expected", "map_missed", "map_phantoms", "approach_success_rate", "approach_position_error_mean_m",
           "approach_position_error_max_m", "approach_heading_error_mean_deg", "approach_heading_error_max_deg",
           "approach_time_mean_s", "handle_found_rate", "handle_error_mean_m", "handle_error_max_m",

@@ -673,28 +673,11 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
 
 namespace {
 
-// CLEAR MOT per seed (identities must not chain across seeds), counts added, MOTA and MOTP from the sums.
+// CLEAR MOT and IDF1 per seed (identities must not chain across seeds), pooled as py-motmetrics' OVERALL.
 MotStats PooledMot(const std::vector<const WheelchairSeedResult*>& seeds, const std::string& class_filter) {
-  MotStats sum;
-  double iou = 0;
-  for (const auto* s : seeds) {
-    const MotStats st = ScoreMot(s->mot_frames, 0.5, class_filter);
-    sum.frames += st.frames;
-    sum.truths += st.truths;
-    sum.matches += st.matches;
-    sum.false_positives += st.false_positives;
-    sum.misses += st.misses;
-    sum.id_switches += st.id_switches;
-    sum.fragmentations += st.fragmentations;
-    sum.truth_objects += st.truth_objects;
-    sum.track_ids += st.track_ids;
-    sum.mostly_tracked += st.mostly_tracked;
-    sum.mostly_lost += st.mostly_lost;
-    if (st.matches > 0) iou += st.motp_iou * st.matches;
-  }
-  sum.mota = sum.truths > 0 ? 1.0 - double(sum.misses + sum.false_positives + sum.id_switches) / sum.truths : NAN;
-  sum.motp_iou = sum.matches > 0 ? iou / sum.matches : NAN;
-  return sum;
+  std::vector<MotStats> per_seed;
+  for (const auto* s : seeds) per_seed.push_back(ScoreMot(s->mot_frames, 0.5, class_filter));
+  return PoolMotStats(per_seed);
 }
 
 }  // namespace
@@ -761,7 +744,9 @@ std::map<std::string, double> PoolWheelchairMetrics(const WheelchairScenarioConf
     out[p + "mota"] = sum.mota;
     out[p + "id_switches"] = sum.id_switches;
     out[p + "fragmentations"] = sum.fragmentations;
+    out[p + "idf1"] = sum.idf1;
     if (cls.empty()) out["motp_iou"] = sum.motp_iou;
+    if (cls.empty()) out["motp_iou_distance"] = sum.motp_iou_distance;
   }
 
   int expected = 0, missed = 0, phantoms = 0;
@@ -1034,7 +1019,11 @@ ScenarioSummary RunWheelchairScenario(const WheelchairScenarioConfig& c, Wheelch
                      {"fragmentations", sum.fragmentations}, {"mota", NumberOrNull(sum.mota)},
                      {"motp_iou", NumberOrNull(sum.motp_iou)},
                      {"truth_objects", sum.truth_objects}, {"track_ids", sum.track_ids},
-                     {"mostly_tracked", sum.mostly_tracked}, {"mostly_lost", sum.mostly_lost}};
+                     {"mostly_tracked", sum.mostly_tracked}, {"mostly_lost", sum.mostly_lost},
+                     {"partially_tracked", sum.partially_tracked}, {"predictions", sum.predictions},
+                     {"motp_iou_distance", NumberOrNull(sum.motp_iou_distance)}, {"idtp", sum.idtp},
+                     {"idfp", sum.idfp}, {"idfn", sum.idfn}, {"idp", NumberOrNull(sum.idp)},
+                     {"idr", NumberOrNull(sum.idr)}, {"idf1", NumberOrNull(sum.idf1)}};
   }
   j["seeds"] = nlohmann::json::array();
   for (const auto& r : results) j["seeds"].push_back(r.report);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "scenarios/linear_sum_assignment.h"
+
 namespace scenarios {
 
 namespace {
@@ -224,119 +226,253 @@ std::vector<std::pair<double, double>> SlidingRelativeError(std::vector<DepthSam
 // ---------------------------------------------------------------------------------------------------------------
 // Tracking
 
-MotStats ScoreMot(const std::vector<MotFrame>& frames, double min_iou, const std::string& class_filter) {
+MotStats ScoreMotDistances(const std::vector<MotDistanceFrame>& updates) {
   MotStats out;
-  out.frames = static_cast<int>(frames.size());
-  // Bernardin & Stiefelhagen 2008 keep the previous mapping while it stays valid, so a track that still covers its
-  // object keeps it even when another hypothesis overlaps better; only then is the rest assigned.
-  std::map<int, int> last_track_of_object, last_object_of_track;
+  out.frames = static_cast<int>(updates.size());
+  // MOTAccumulator state: each object's last hypothesis (self.m) and the objects matched in the previous update.
+  std::map<int, int> last_hyp_of_object;
+  std::set<int> matched_previous;
   struct ObjectHistory {
     int present = 0, matched = 0;
-    bool ever_matched = false, last_present_matched = false;
+    bool ever_matched = false, missed_since_match = false;
   };
   std::map<int, ObjectHistory> history;
-  std::set<int> track_ids;
-  double iou_sum = 0.0;
+  std::map<int, int> hyp_frames;                   // hypothesis id -> updates present (motmetrics hcs)
+  std::map<std::pair<int, int>, int> pair_frames;  // (object, hypothesis) -> updates with a finite distance (tps)
+  double distance_sum = 0.0;
 
-  for (const auto& frame : frames) {
-    std::vector<const TruthBox*> truth;
-    std::vector<const TrackHypothesis*> hyps;
-    for (const auto& t : frame.truth) {
-      if (class_filter.empty() || t.class_name == class_filter) truth.push_back(&t);
-    }
-    for (const auto& h : frame.hypotheses) {
-      if (class_filter.empty() || h.class_name == class_filter) hyps.push_back(&h);
-    }
-    std::map<int, int> truth_index, hyp_index;  // id -> index in this frame
-    for (size_t i = 0; i < truth.size(); ++i) {
-      if (!truth_index.emplace(truth[i]->object_id, static_cast<int>(i)).second) {
-        throw std::invalid_argument("MOT frame holds object id " + std::to_string(truth[i]->object_id) + " twice");
+  for (const auto& u : updates) {
+    const size_t no = u.object_ids.size(), nh = u.hypothesis_ids.size();
+    if (static_cast<size_t>(u.distances.rows()) != no || static_cast<size_t>(u.distances.cols()) != nh) {
+      if (no * nh != 0 || u.distances.size() != 0) {
+        throw std::invalid_argument("MOT update: distances are " + std::to_string(u.distances.rows()) + " x " +
+                                    std::to_string(u.distances.cols()) + " for " + std::to_string(no) +
+                                    " objects and " + std::to_string(nh) + " hypotheses");
       }
     }
-    for (size_t j = 0; j < hyps.size(); ++j) {
-      track_ids.insert(hyps[j]->track_id);
-      if (!hyp_index.emplace(hyps[j]->track_id, static_cast<int>(j)).second) {
-        throw std::invalid_argument("MOT frame holds track id " + std::to_string(hyps[j]->track_id) + " twice");
+    if (std::set<int>(u.object_ids.begin(), u.object_ids.end()).size() != no) {
+      throw std::invalid_argument("MOT update holds an object id twice");
+    }
+    if (std::set<int>(u.hypothesis_ids.begin(), u.hypothesis_ids.end()).size() != nh) {
+      throw std::invalid_argument("MOT update holds a hypothesis id twice");
+    }
+    for (size_t i = 0; i < no; ++i) {
+      for (size_t j = 0; j < nh; ++j) {
+        if (std::isfinite(u.distances(i, j))) ++pair_frames[{u.object_ids[i], u.hypothesis_ids[j]}];
       }
     }
-    auto valid_iou = [&](int i, int j) {
-      if (truth[i]->class_name != hyps[j]->class_name) return -1.0;
-      const double iou = perception::BoxIoU(truth[i]->box, hyps[j]->box);
-      return iou >= min_iou ? iou : -1.0;
-    };
+    for (int h : u.hypothesis_ids) ++hyp_frames[h];
 
-    std::vector<int> match_of_truth(truth.size(), -1);
-    std::vector<bool> hyp_used(hyps.size(), false);
-    std::vector<double> match_iou(truth.size(), 0.0);
-    // 1. Keep last correspondences that are still valid (both ends agree it was their last match).
-    for (size_t i = 0; i < truth.size(); ++i) {
-      const auto lt = last_track_of_object.find(truth[i]->object_id);
-      if (lt == last_track_of_object.end()) continue;
-      const auto lo = last_object_of_track.find(lt->second);
-      if (lo == last_object_of_track.end() || lo->second != truth[i]->object_id) continue;
-      const auto hj = hyp_index.find(lt->second);
-      if (hj == hyp_index.end() || hyp_used[hj->second]) continue;
-      const double iou = valid_iou(static_cast<int>(i), hj->second);
-      if (iou < 0.0) continue;
-      match_of_truth[i] = hj->second;
-      match_iou[i] = iou;
-      hyp_used[hj->second] = true;
-    }
-    // 2. Greedy on the rest by decreasing IoU.
-    std::vector<Candidate> cands;
-    for (size_t i = 0; i < truth.size(); ++i) {
-      if (match_of_truth[i] >= 0) continue;
-      for (size_t j = 0; j < hyps.size(); ++j) {
-        if (hyp_used[j]) continue;
-        const double iou = valid_iou(static_cast<int>(i), static_cast<int>(j));
-        if (iou >= 0.0) cands.push_back({iou, static_cast<int>(i), static_cast<int>(j)});
+    std::vector<int> hyp_of_object(no, -1);
+    std::vector<bool> hyp_used(nh, false);
+    if (no > 0 && nh > 0) {
+      // 1. Carry forward the correspondences of the previous update that are still valid.
+      for (size_t i = 0; i < no; ++i) {
+        const int oid = u.object_ids[i];
+        if (!matched_previous.count(oid)) continue;
+        const int hprev = last_hyp_of_object.at(oid);
+        for (size_t j = 0; j < nh; ++j) {
+          if (hyp_used[j] || u.hypothesis_ids[j] != hprev) continue;
+          if (std::isfinite(u.distances(i, j))) {
+            hyp_of_object[i] = static_cast<int>(j);
+            hyp_used[j] = true;
+          }
+          break;
+        }
+      }
+      // 2. The rest: the most pairs, then the least total distance, over the valid pairs left.
+      Eigen::MatrixXd rest = u.distances;
+      for (size_t i = 0; i < no; ++i) {
+        if (hyp_of_object[i] >= 0) rest.row(i).setConstant(kNaN);
+      }
+      for (size_t j = 0; j < nh; ++j) {
+        if (hyp_used[j]) rest.col(j).setConstant(kNaN);
+      }
+      for (const auto& [i, j] : MotMetricsAssignment(rest)) {
+        const int oid = u.object_ids[i], hid = u.hypothesis_ids[j];
+        const auto last = last_hyp_of_object.find(oid);
+        if (last != last_hyp_of_object.end() && last->second != hid) ++out.id_switches;
+        last_hyp_of_object[oid] = hid;
+        hyp_of_object[i] = j;
+        hyp_used[j] = true;
       }
     }
-    SortDescending(&cands);
-    for (const auto& c : GreedyAssign(cands, truth.size(), hyps.size())) {
-      match_of_truth[c.a] = c.b;
-      match_iou[c.a] = c.key;
-      hyp_used[c.b] = true;
-      const int oid = truth[c.a]->object_id, tid = hyps[c.b]->track_id;
-      const auto lt = last_track_of_object.find(oid);
-      if (lt != last_track_of_object.end() && lt->second != tid) ++out.id_switches;
-    }
 
-    // 3. Counts and per-object history.
-    out.truths += static_cast<int>(truth.size());
-    for (size_t i = 0; i < truth.size(); ++i) {
-      const int oid = truth[i]->object_id;
+    // 3. Misses, false positives and per-object history.
+    matched_previous.clear();
+    out.truths += static_cast<int>(no);
+    out.predictions += static_cast<int>(nh);
+    for (size_t i = 0; i < no; ++i) {
+      const int oid = u.object_ids[i];
       auto& h = history[oid];
       ++h.present;
-      const bool matched = match_of_truth[i] >= 0;
-      if (matched) {
-        ++out.matches;
-        ++h.matched;
-        iou_sum += match_iou[i];
-        if (h.ever_matched && !h.last_present_matched) ++out.fragmentations;
-        h.ever_matched = true;
-        const int tid = hyps[match_of_truth[i]]->track_id;
-        last_track_of_object[oid] = tid;
-        last_object_of_track[tid] = oid;
-      } else {
+      if (hyp_of_object[i] < 0) {
         ++out.misses;
+        h.missed_since_match = h.ever_matched;
+        continue;
       }
-      h.last_present_matched = matched;
+      ++out.matches;
+      ++h.matched;
+      distance_sum += u.distances(i, hyp_of_object[i]);
+      if (h.missed_since_match) ++out.fragmentations;
+      h.ever_matched = true;
+      h.missed_since_match = false;
+      matched_previous.insert(oid);
     }
     for (bool used : hyp_used) out.false_positives += !used;
   }
 
   out.truth_objects = static_cast<int>(history.size());
-  out.track_ids = static_cast<int>(track_ids.size());
+  out.track_ids = static_cast<int>(hyp_frames.size());
   for (const auto& [oid, h] : history) {
     const double ratio = static_cast<double>(h.matched) / h.present;
     out.mostly_tracked += ratio >= 0.8;
+    out.partially_tracked += ratio >= 0.2 && ratio < 0.8;
     out.mostly_lost += ratio < 0.2;
   }
   if (out.truths > 0) {
     out.mota = 1.0 - static_cast<double>(out.misses + out.false_positives + out.id_switches) / out.truths;
   }
-  if (out.matches > 0) out.motp_iou = iou_sum / out.matches;
+  if (out.matches > 0) {
+    out.motp_iou_distance = distance_sum / out.matches;
+    out.motp_iou = 1.0 - out.motp_iou_distance;
+  }
+
+  // IDF1 (motmetrics id_global_assignment): rows are the objects then one dummy per hypothesis, columns the
+  // hypotheses then one dummy per object. Object o with hypothesis h costs its unshared frames, fn = n_o - tp(o, h)
+  // plus fp = n_h - tp(o, h); o with its own dummy costs fn = n_o, h with its own dummy fp = n_h; other dummies are
+  // do-not-pair, and dummy with dummy is free.
+  const int no = static_cast<int>(history.size()), nh = static_cast<int>(hyp_frames.size());
+  if (no + nh > 0) {
+    std::map<int, int> row_of_object, col_of_hyp;
+    for (const auto& [oid, h] : history) row_of_object.emplace(oid, static_cast<int>(row_of_object.size()));
+    for (const auto& [hid, n] : hyp_frames) col_of_hyp.emplace(hid, static_cast<int>(col_of_hyp.size()));
+    Eigen::MatrixXd fp = Eigen::MatrixXd::Zero(no + nh, no + nh), fn = fp;
+    fp.bottomLeftCorner(nh, nh).setConstant(kNaN);
+    fn.topRightCorner(no, no).setConstant(kNaN);
+    for (const auto& [oid, h] : history) {
+      const int r = row_of_object.at(oid);
+      fn.row(r).head(nh).setConstant(h.present);
+      fn(r, nh + r) = h.present;
+    }
+    for (const auto& [hid, n] : hyp_frames) {
+      const int c = col_of_hyp.at(hid);
+      fp.col(c).head(no).setConstant(n);
+      fp(no + c, c) = n;
+    }
+    for (const auto& [key, n] : pair_frames) {
+      const int r = row_of_object.at(key.first), c = col_of_hyp.at(key.second);
+      fp(r, c) -= n;
+      fn(r, c) -= n;
+    }
+    double idfp = 0.0, idfn = 0.0;
+    for (const auto& [r, c] : MotMetricsAssignment(fp + fn)) {
+      idfp += fp(r, c);
+      idfn += fn(r, c);
+    }
+    out.idfp = static_cast<int>(std::lround(idfp));
+    out.idfn = static_cast<int>(std::lround(idfn));
+  }
+  out.idtp = out.truths - out.idfn;
+  if (out.idtp + out.idfp > 0) out.idp = static_cast<double>(out.idtp) / (out.idtp + out.idfp);
+  if (out.idtp + out.idfn > 0) out.idr = static_cast<double>(out.idtp) / (out.idtp + out.idfn);
+  if (out.truths + out.predictions > 0) out.idf1 = 2.0 * out.idtp / (out.truths + out.predictions);
+  return out;
+}
+
+MotStats ScoreMot(const std::vector<MotFrame>& frames, double min_iou, const std::string& class_filter) {
+  std::set<std::string> classes;
+  for (const auto& frame : frames) {
+    for (const auto& t : frame.truth) classes.insert(t.class_name);
+    for (const auto& h : frame.hypotheses) classes.insert(h.class_name);
+  }
+  if (!class_filter.empty()) classes = {class_filter};
+  const double max_distance = 1.0 - min_iou;
+  std::vector<MotStats> per_class;
+  for (const auto& cls : classes) {
+    // The class's own sequence: frames without a box of it dropped, boxes in increasing id order.
+    std::vector<MotDistanceFrame> updates;
+    for (const auto& frame : frames) {
+      std::vector<const TruthBox*> truth;
+      std::vector<const TrackHypothesis*> hyps;
+      for (const auto& t : frame.truth) {
+        if (t.class_name == cls) truth.push_back(&t);
+      }
+      for (const auto& h : frame.hypotheses) {
+        if (h.class_name == cls) hyps.push_back(&h);
+      }
+      if (truth.empty() && hyps.empty()) continue;
+      std::sort(truth.begin(), truth.end(),
+                [](const TruthBox* a, const TruthBox* b) { return a->object_id < b->object_id; });
+      std::sort(hyps.begin(), hyps.end(),
+                [](const TrackHypothesis* a, const TrackHypothesis* b) { return a->track_id < b->track_id; });
+      MotDistanceFrame u;
+      for (size_t i = 0; i < truth.size(); ++i) {
+        if (i > 0 && truth[i]->object_id == truth[i - 1]->object_id) {
+          throw std::invalid_argument("MOT frame holds object id " + std::to_string(truth[i]->object_id) +
+                                      " twice (class '" + cls + "')");
+        }
+        u.object_ids.push_back(truth[i]->object_id);
+      }
+      for (size_t j = 0; j < hyps.size(); ++j) {
+        if (j > 0 && hyps[j]->track_id == hyps[j - 1]->track_id) {
+          throw std::invalid_argument("MOT frame holds track id " + std::to_string(hyps[j]->track_id) +
+                                      " twice (class '" + cls + "')");
+        }
+        u.hypothesis_ids.push_back(hyps[j]->track_id);
+      }
+      // 1 - IoU, NaN beyond the gate (motmetrics.distances.iou_matrix with max_iou = 1 - min_iou).
+      u.distances.resize(static_cast<Eigen::Index>(truth.size()), static_cast<Eigen::Index>(hyps.size()));
+      for (size_t i = 0; i < truth.size(); ++i) {
+        for (size_t j = 0; j < hyps.size(); ++j) {
+          const double d = 1.0 - perception::BoxIoU(truth[i]->box, hyps[j]->box);
+          u.distances(i, j) = d > max_distance ? kNaN : d;
+        }
+      }
+      updates.push_back(std::move(u));
+    }
+    per_class.push_back(ScoreMotDistances(updates));
+  }
+  MotStats out = PoolMotStats(per_class);
+  out.frames = static_cast<int>(frames.size());
+  return out;
+}
+
+MotStats PoolMotStats(const std::vector<MotStats>& sequences) {
+  MotStats out;
+  double distance = 0.0, iou = 0.0;
+  for (const auto& s : sequences) {
+    out.frames += s.frames;
+    out.truths += s.truths;
+    out.matches += s.matches;
+    out.false_positives += s.false_positives;
+    out.misses += s.misses;
+    out.id_switches += s.id_switches;
+    out.fragmentations += s.fragmentations;
+    out.predictions += s.predictions;
+    out.truth_objects += s.truth_objects;
+    out.track_ids += s.track_ids;
+    out.mostly_tracked += s.mostly_tracked;
+    out.partially_tracked += s.partially_tracked;
+    out.mostly_lost += s.mostly_lost;
+    out.idtp += s.idtp;
+    out.idfp += s.idfp;
+    out.idfn += s.idfn;
+    if (s.matches > 0) {
+      distance += s.motp_iou_distance * s.matches;
+      iou += s.motp_iou * s.matches;
+    }
+  }
+  if (out.truths > 0) {
+    out.mota = 1.0 - static_cast<double>(out.misses + out.false_positives + out.id_switches) / out.truths;
+  }
+  if (out.matches > 0) {
+    out.motp_iou_distance = distance / out.matches;
+    out.motp_iou = iou / out.matches;
+  }
+  if (out.idtp + out.idfp > 0) out.idp = static_cast<double>(out.idtp) / (out.idtp + out.idfp);
+  if (out.idtp + out.idfn > 0) out.idr = static_cast<double>(out.idtp) / (out.idtp + out.idfn);
+  if (out.truths + out.predictions > 0) out.idf1 = 2.0 * out.idtp / (out.truths + out.predictions);
   return out;
 }
 

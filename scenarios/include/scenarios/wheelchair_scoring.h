@@ -1,10 +1,10 @@
 // Scoring for the smart-wheelchair scenarios (ref 001, Lecrosnier et al. 2021: door and handle detection with
 // YOLOv3, median depth over the box, SORT tracking, a semantic map of doors and handles, odometry): detection
 // precision / recall and IoU against the exact visible boxes (ref 001 Sec. 5.1, IoU threshold 0.5), depth errors
-// overall, by distance band and as ref 001 Fig. 11's sliding relative error, CLEAR MOT tracking measures (Bernardin &
-// Stiefelhagen 2008), semantic-map entry errors and odometry drift. Plain data in, numbers out: the scenario runner
-// fills these structs from the simulator's ground truth, so no simulator type appears here and the scorers can be
-// tested on hand-built inputs.
+// overall, by distance band and as ref 001 Fig. 11's sliding relative error, CLEAR MOT (Bernardin & Stiefelhagen
+// 2008) and IDF1 (Ristani et al. 2016) tracking measures as py-motmetrics computes them, semantic-map entry errors
+// and odometry drift. Plain data in, numbers out: the scenario runner fills these structs from the simulator's ground
+// truth, so no simulator type appears here and the scorers can be tested on hand-built inputs.
 #pragma once
 
 #include <Eigen/Core>
@@ -114,7 +114,7 @@ std::vector<std::pair<std::string, DepthErrorStats>> DepthErrorsByBand(const std
 std::vector<std::pair<double, double>> SlidingRelativeError(std::vector<DepthSample> samples, int window = 5);
 
 // ---------------------------------------------------------------------------------------------------------------
-// Tracking: CLEAR MOT (Bernardin & Stiefelhagen 2008) on boxes.
+// Tracking: CLEAR MOT (Bernardin & Stiefelhagen 2008) and IDF1 (Ristani et al. 2016) on boxes, as py-motmetrics.
 
 // One box of the tracker's output (ref 001: SORT) in a frame.
 struct TrackHypothesis {
@@ -129,27 +129,71 @@ struct MotFrame {
   std::vector<TrackHypothesis> hypotheses;  // the tracker's output this frame
 };
 
-// CLEAR MOT counts and scores over a sequence.
+// CLEAR MOT and identity (IDF1) counts and scores, named after py-motmetrics' metrics where they differ.
 struct MotStats {
-  int frames = 0, truths = 0, matches = 0, false_positives = 0, misses = 0, id_switches = 0, fragmentations = 0;
+  int frames = 0;  // frames given (MOTChallenge seqLength); pooled: summed
+  int truths = 0;  // truth boxes (motmetrics num_objects)
+  // Matched pairs, identity switches included (motmetrics' num_detections = num_matches + num_switches).
+  int matches = 0;
+  int false_positives = 0, misses = 0, id_switches = 0, fragmentations = 0;
+  int predictions = 0;  // hypothesis boxes (motmetrics num_predictions) = matches + false_positives
   double mota = std::numeric_limits<double>::quiet_NaN();  // 1 - (misses + fp + id_switches) / truths; NaN: no truths
-  double motp_iou = std::numeric_limits<double>::quiet_NaN();  // mean IoU over matches; NaN without matches
-  int truth_objects = 0;   // distinct object ids with a truth box
-  int track_ids = 0;       // distinct hypothesis ids
-  int mostly_tracked = 0;  // objects matched in >= 80 % of the frames they appear in
-  int mostly_lost = 0;     // objects matched in < 20 %
+  // motmetrics' MOTP for IoU distances: the mean of 1 - IoU over the matched pairs (0 is perfect); NaN without matches.
+  double motp_iou_distance = std::numeric_limits<double>::quiet_NaN();
+  double motp_iou = std::numeric_limits<double>::quiet_NaN();  // the mean IoU over the matched pairs; NaN: none
+  int truth_objects = 0;      // distinct object ids with a truth box (motmetrics num_unique_objects)
+  int track_ids = 0;          // distinct hypothesis ids
+  int mostly_tracked = 0;     // objects matched in >= 80 % of the frames they appear in
+  int partially_tracked = 0;  // in [20 %, 80 %)
+  int mostly_lost = 0;        // in < 20 %
+  // Identity measures (Ristani et al. 2016, Sec. 4): ground-truth ids and hypothesis ids matched one to one over the
+  // whole sequence so that the frames they share (a valid pair, same gate as the per-frame matching) are the most.
+  int idtp = 0, idfp = 0, idfn = 0;  // idtp + idfn = truths, idtp + idfp = predictions
+  double idp = std::numeric_limits<double>::quiet_NaN();   // idtp / (idtp + idfp); NaN: no hypotheses
+  double idr = std::numeric_limits<double>::quiet_NaN();   // idtp / (idtp + idfn); NaN: no truths
+  double idf1 = std::numeric_limits<double>::quiet_NaN();  // 2 idtp / (truths + predictions); NaN: neither
 };
 
-// Per frame: first the correspondences of the previous matched frame are kept where the same object id and track id
-// are both present, of the same class, with IoU >= min_iou; then the remaining pairs (same class, IoU >= min_iou) are
-// matched greedily by decreasing IoU. "Previous matched frame" is per object: the last frame in which it was matched,
-// however long ago, and the correspondence is kept only if that track's own last match was this object too. An object
-// matched to a different track id than at its last match is an identity switch. A fragmentation is counted each time an
-// object's tracking resumes (matched) after it went unmatched while present, i.e. a matched -> unmatched -> matched
-// pattern over the frames the object is present in (frames where it is absent are skipped, not counted as unmatched).
-// `class_filter` non-empty: only truth boxes and hypotheses of that class are considered. Throws
-// std::invalid_argument when a frame holds an object id or a track id twice (among the boxes considered).
+// One update of py-motmetrics' MOTAccumulator: the ids present and their distances, NaN (or any non-finite value)
+// marking a pair that must not be matched.
+struct MotDistanceFrame {
+  std::vector<int> object_ids, hypothesis_ids;
+  Eigen::MatrixXd distances;  // object_ids.size() x hypothesis_ids.size(); may be 0 x 0 when either is empty
+};
+
+// CLEAR MOT and IDF1 of one sequence of updates, as py-motmetrics computes them (MOTAccumulator.update per element,
+// then metrics.create().compute with motchallenge_metrics):
+// - Every element is an update, an empty one too. Each finite distance is a valid pair, whatever its size (the gate
+//   is the caller's).
+// - Per update: first every object matched in the previous update keeps its hypothesis while that is present and the
+//   pair valid; then the rest is assigned by MotMetricsAssignment (the most pairs, then the least total distance,
+//   SciPy's tie-breaks). An assigned object whose last hypothesis, however long ago, differs is an identity switch
+//   (max_switch_time infinite).
+// - A fragmentation: between an object's first and last matched updates, each change from matched to missed.
+// - MOTP: the mean matched distance (motp_iou = 1 - that, meaningful for IoU distances only).
+// - IDF1: motmetrics' id_global_assignment, the (objects + hypotheses)-square cost matrix of false negatives plus false
+//   positives (a pair's shared frames: the updates where its distance is finite), solved by MotMetricsAssignment.
+// frames = the number of updates. Throws std::invalid_argument for a distance matrix of the wrong shape or an id
+// given twice in one update.
+MotStats ScoreMotDistances(const std::vector<MotDistanceFrame>& updates);
+
+// CLEAR MOT and IDF1 of the boxes, as py-motmetrics computes them from the MOTChallenge files of the frames
+// (mot_challenge.h; utils.compare_to_groundtruth with distth = 1 - min_iou, then ScoreMotDistances' rules):
+// - Distance 1 - IoU; a pair is valid when the distance is <= 1 - min_iou (iou_matrix(max_iou): a larger distance is
+//   NaN, do-not-pair).
+// - Each class is its own sequence (as the files hold them: one sequence per class), and the result with an empty
+//   `class_filter` is their pooled OVERALL (PoolMotStats); so a track never matches an object of another class.
+//   `class_filter` non-empty: that class alone.
+// - Only frames holding a box of the class are updates: a frame without any has no row in the files, so motmetrics
+//   never sees it. Within a frame, boxes are taken in increasing id order (the files' row order).
+// frames = frames.size(). Throws std::invalid_argument when a frame holds an object id or a track id twice within a
+// class considered.
 MotStats ScoreMot(const std::vector<MotFrame>& frames, double min_iou = 0.5, const std::string& class_filter = "");
+
+// py-motmetrics' OVERALL row (MetricsHost.compute_many(generate_overall=True)) over sequences scored apart: counts
+// summed (frames too), MOTA, IDP, IDR and IDF1 from the sums, MOTP and the mean IoU weighted by matches. Sequences
+// without matches add nothing to the MOTP (motmetrics' motp_m would turn the whole row NaN: 0 * NaN).
+MotStats PoolMotStats(const std::vector<MotStats>& sequences);
 
 // ---------------------------------------------------------------------------------------------------------------
 // Semantic map: the map's entries against the true objects, in the world frame.
