@@ -629,7 +629,8 @@ MotDistanceFrame Update(std::vector<int> oids, std::vector<int> hids, std::vecto
   MotDistanceFrame u;
   u.object_ids = std::move(oids);
   u.hypothesis_ids = std::move(hids);
-  u.distances.resize(static_cast<Eigen::Index>(u.object_ids.size()), static_cast<Eigen::Index>(u.hypothesis_ids.size()));
+  u.distances.resize(static_cast<Eigen::Index>(u.object_ids.size()),
+                     static_cast<Eigen::Index>(u.hypothesis_ids.size()));
   for (size_t i = 0; i < d.size(); ++i) {
     for (size_t j = 0; j < d[i].size(); ++j) u.distances(i, j) = d[i][j];
   }
@@ -820,8 +821,8 @@ TEST(wheelchair_scoring_mot_challenge, RowsSeqinfoAndBoxConversion) {
 
 TEST(wheelchair_scoring_mot_challenge, ParseReadsBackAndRejectsBadRows) {
   // Commas and/or whitespace; gt rows with conf 0 are not considered (py-motmetrics' min_confidence=1).
-  const auto f = ParseMotChallenge("1, 3, 11, 21, 5, 6, 1, 1, 1\n\n2 4 1 1 2 2 0 1 1\n", "2,7,11.75,21.5,10,10,0.5,-1,-1,-1\n",
-                                   "door", 2);
+  const auto f = ParseMotChallenge("1, 3, 11, 21, 5, 6, 1, 1, 1\n\n2 4 1 1 2 2 0 1 1\n",
+                                   "2,7,11.75,21.5,10,10,0.5,-1,-1,-1\n", "door", 2);
   ASSERT_EQ(f.size(), 2u);
   ASSERT_EQ(f[0].truth.size(), 1u);
   EXPECT_EQ(f[0].truth[0].object_id, 3);

@@ -12,6 +12,9 @@
 //   <root>/seqmap.txt                            "name" and one sequence name a line (TrackEval's SEQMAP_FILE)
 // py-motmetrics: `python -m motmetrics.apps.eval_motchallenge <root>/gt <root>/trackers/<tracker>/data`.
 // TrackEval: GT_FOLDER=<root>/gt, TRACKERS_FOLDER=<root>/trackers, SKIP_SPLIT_FOL=True, SEQMAP_FILE=<root>/seqmap.txt.
+// ScoreMot's figures are py-motmetrics' (its per-sequence rows, and OVERALL for the pooled ones); TrackEval's CLEAR
+// differs in details (its MOTP is a mean IoU, for one), so agreement is claimed for py-motmetrics only. A side without
+// any box gives an empty file: TrackEval reads it, py-motmetrics' loader (pandas) refuses it.
 //
 // Rows: frames are 1-based (MotFrame index + 1); rows sorted by frame, then id; comma-separated, numbers in the
 // shortest form that reads back to the same double. gt rows: conf 1 (considered), class 1 (MOT's pedestrian, so
