@@ -6,6 +6,8 @@ find_package(spdlog REQUIRED)
 add_library(testbed_wheelchair STATIC
   src/config.cc
   src/scoring.cc
+  src/linear_sum_assignment.cc
+  src/mot_challenge.cc
   src/runner.cc
   src/report_page.cc
   src/system.cc

@@ -11,6 +11,7 @@
 
 #include "scenarios/reporting/format.h"
 #include "scenarios/reporting/tum.h"
+#include "scenarios/wheelchair/mot_challenge.h"
 #include "scenarios/wheelchair/config.h"
 #include "scenarios/wheelchair/report_page.h"
 #include "scenarios/wheelchair/runner.h"
@@ -103,6 +104,10 @@ class WheelchairScenario : public Scenario {
     WriteTumTrajectory(base + "_truth.tum", r->t, r->truth);
     WriteTumTrajectory(base + "_t265.tum", r->t, r->t265);
     WriteTumTrajectory(base + "_wheel_odometry.tum", r->t, r->wheel);
+    // The tracker's output and the per-frame truth as MOTChallenge sequences (one per class), so that the CLEAR
+    // MOT and IDF1 figures can be recomputed with py-motmetrics or TrackEval; seqmap.txt comes with the report.
+    r->mot_sequences = WriteMotChallengeSequences((seed.staging / "mot").string(), "seed" + std::to_string(seed.seed),
+                                                  r->mot_frames, config_.camera_rate_hz, config_.width, config_.height);
     return r;
   }
 
@@ -226,11 +231,18 @@ class WheelchairScenario : public Scenario {
                        {"fragmentations", sum.fragmentations}, {"mota", NumberOrNull(sum.mota)},
                        {"motp_iou", NumberOrNull(sum.motp_iou)},
                        {"truth_objects", sum.truth_objects}, {"track_ids", sum.track_ids},
-                       {"mostly_tracked", sum.mostly_tracked}, {"mostly_lost", sum.mostly_lost}};
+                       {"mostly_tracked", sum.mostly_tracked}, {"mostly_lost", sum.mostly_lost},
+                       {"partially_tracked", sum.partially_tracked}, {"predictions", sum.predictions},
+                       {"motp_iou_distance", NumberOrNull(sum.motp_iou_distance)}, {"idtp", sum.idtp},
+                       {"idfp", sum.idfp}, {"idfn", sum.idfn}, {"idp", NumberOrNull(sum.idp)},
+                       {"idr", NumberOrNull(sum.idr)}, {"idf1", NumberOrNull(sum.idf1)}};
     }
     j["seeds"] = nlohmann::json::array();
     for (const auto* r : ptrs) j["seeds"].push_back(r->report);
 
+    std::vector<std::string> sequences;
+    for (const auto* r : ptrs) sequences.insert(sequences.end(), r->mot_sequences.begin(), r->mot_sequences.end());
+    WriteMotChallengeSeqmap(out.Path("mot/seqmap.txt").parent_path().string(), sequences);
     out.WriteFile("wheelchair.json", j.dump(1));
     WriteWheelchairReportHtml(out.Path("report.html").string(), j);
   }

@@ -34,6 +34,7 @@ struct WheelchairDepthSample {
 struct WheelchairSeedResult : SeedResult {
   std::vector<DetectionFrame> detection_frames;
   std::vector<MotFrame> mot_frames;
+  std::vector<std::string> mot_sequences;  // the MOTChallenge sequences written from mot_frames (mot_challenge.h)
   std::vector<WheelchairDepthSample> depth_samples;
   MapScore map;
   std::map<std::string, int> map_phantoms_by_class;  // of map.phantom_entry_ids
