@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_subdirectory(support)
 add_subdirectory(perception)
 add_subdirectory(control)
 add_subdirectory(sim)

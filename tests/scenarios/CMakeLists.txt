@@ -2,11 +2,17 @@
 # page, the CLI's handling of bad input, and the shipped scenarios as regression tests. Test names start with
 # "scenarios.<core|system>." so that `ctest -R scenarios.wheelchair` selects one system.
 
-# testbed_scenario_test(NAME SOURCE LIBRARIES...): one gtest executable, discovered under scenarios.<folder>.
+# testbed_scenario_test(FOLDER NAME LIBRARIES...): one gtest executable, discovered under scenarios.<folder>. The
+# systems' tests run MuJoCo: their main fails a test on any MuJoCo warning (tests/support/mujoco_warnings.h).
 function(testbed_scenario_test folder name)
   add_executable(scenarios_${folder}_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${name}.cc)
   target_include_directories(scenarios_${folder}_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(scenarios_${folder}_${name} PRIVATE ${ARGN} GTest::gtest_main testbed_warnings)
+  if(folder STREQUAL "core")
+    set(main GTest::gtest_main)
+  else()
+    set(main testbed::mujoco_gtest_main)
+  endif()
+  target_link_libraries(scenarios_${folder}_${name} PRIVATE ${ARGN} ${main} testbed_warnings)
   target_compile_definitions(scenarios_${folder}_${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(scenarios_${folder}_${name} TEST_PREFIX "scenarios.${folder}.")
 endfunction()
@@ -33,5 +39,9 @@ endforeach()
 add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+
+# Compares a replayed seed (`testbed run FILE --seed K`) with the same seed of the full run (RegressionScenarios).
+add_executable(scenarios_replay_check ${CMAKE_CURRENT_SOURCE_DIR}/replay_check.cc)
+target_link_libraries(scenarios_replay_check PRIVATE testbed::registered_systems testbed_warnings)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/RegressionScenarios.cmake)

@@ -7,7 +7,22 @@ function(add_scenario_regression_test scenario)
   add_test(NAME scenario.${test_name}
            COMMAND testbed run ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml --ci
                    --out ${CMAKE_BINARY_DIR}/scenario_results/${out_name})
-  set_tests_properties(scenario.${test_name} PROPERTIES TIMEOUT 1500 LABELS scenario)
+  set_tests_properties(scenario.${test_name} PROPERTIES TIMEOUT 1500 LABELS scenario
+                       FIXTURES_SETUP results.${test_name})
+endfunction()
+
+# Replays one seed of a regression test's run alone (`testbed run FILE --seed K`) and checks that it reproduces the
+# full run's numbers and per-seed files exactly: a failing seed can be rerun by itself.
+function(add_scenario_replay_test scenario seed)
+  string(REPLACE "/" "." test_name "${scenario}")
+  string(REPLACE "/" "_" out_name "${scenario}")
+  set(replay ${CMAKE_BINARY_DIR}/scenario_results/replay_${out_name}_seed${seed})
+  add_test(NAME scenario.replay.${test_name}
+           COMMAND bash -c "\"$0\" run \"$1\" --ci --seed $2 --out \"$3\" >/dev/null 2>&1; \"$4\" \"$5\" \"$3\""
+                   $<TARGET_FILE:testbed> ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml ${seed} ${replay}
+                   $<TARGET_FILE:scenarios_replay_check> ${CMAKE_BINARY_DIR}/scenario_results/${out_name})
+  set_tests_properties(scenario.replay.${test_name} PROPERTIES TIMEOUT 1500 LABELS scenario
+                       FIXTURES_REQUIRED results.${test_name})
 endfunction()
 
 # Furniture (kind: furniture).
@@ -34,3 +49,8 @@ foreach(scenario
     dataset_cell/fault_sensitivity)
   add_scenario_regression_test(${scenario})
 endforeach()
+
+# One replay per system, of its last CI seed (it ran after the others in the full run) or its last case.
+add_scenario_replay_test(furniture/goal_distance_sweep 4)
+add_scenario_replay_test(wheelchair/approach_door 3)
+add_scenario_replay_test(dataset_cell/reference_cell 1)

@@ -13,7 +13,8 @@ foreach(name
     wheelchair_model_test)
   add_executable(sim_${name} ${name}.cc)
   # The deployable libraries too: some tests check the simulator against them (e.g. the drive's kinematics).
-  target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception GTest::gtest_main testbed_warnings)
+  target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception testbed::mujoco_gtest_main
+                        testbed_warnings)
   target_compile_definitions(sim_${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(sim_${name} TEST_PREFIX "sim.")
 endforeach()

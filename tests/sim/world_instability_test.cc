@@ -1,5 +1,6 @@
 // World::Step reports MuJoCo's instabilities (bad qpos / qvel / qacc / ctrl) instead of letting
 // MuJoCo reset the state silently; a well-behaved model steps without a report.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "sim/world.h"
+#include "mujoco_warnings.h"
 #include "sim_test_support.h"
 
 namespace sim {
@@ -31,17 +33,11 @@ constexpr char kScene[] = R"(
   </actuator>
 </mujoco>)";
 
-// MuJoCo's warnings go to this test (as in MuJoCo's own fixture) instead of MUJOCO_LOG.TXT.
-std::vector<std::string>& Warnings() {
-  static std::vector<std::string> w;
-  return w;
-}
-
 class WorldInstability : public ::testing::Test {
  protected:
   void SetUp() override {
-    Warnings().clear();
-    mju_user_warning = [](const char* msg) { Warnings().push_back(msg); };
+    // These tests provoke MuJoCo's warnings: collect them here rather than fail (tests/support/mujoco_warnings.h).
+    warnings_.emplace();
     SceneSpec spec;
     spec.scene_file = dir_.Write("slider.xml", kScene);
     world_.emplace(spec);
@@ -50,7 +46,8 @@ class WorldInstability : public ::testing::Test {
     ASSERT_GE(push_, 0);
     ASSERT_GE(rocket_, 0);
   }
-  void TearDown() override { mju_user_warning = nullptr; }
+  void TearDown() override { warnings_.reset(); }
+  const std::vector<std::string>& Warnings() const { return warnings_->warnings(); }
 
   // Steps until a report or `n` steps; returns the first report.
   std::optional<std::string> StepUntilReport(int n) {
@@ -60,6 +57,7 @@ class WorldInstability : public ::testing::Test {
     return std::nullopt;
   }
 
+  std::optional<test_support::ScopedMujocoWarnings> warnings_;
   sim_test::ScratchDir dir_;
   std::optional<World> world_;
   int push_ = -1, rocket_ = -1;
@@ -111,6 +109,19 @@ TEST_F(WorldInstability, ResetClearsTheReport) {
   world_->data()->ctrl[push_] = 1.0;
   EXPECT_EQ(StepUntilReport(100), std::nullopt);
   EXPECT_TRUE(std::isfinite(world_->data()->qpos[0]));
+}
+
+// The shared main (tests/support) fails a test on any MuJoCo warning, and a ScopedMujocoWarnings takes them
+// instead while it lives.
+TEST(MujocoWarnings, FailTheTestUnlessCollected) {
+  EXPECT_NONFATAL_FAILURE(mju_warning("contact buffer full"), "MuJoCo warning: contact buffer full");
+  {
+    test_support::ScopedMujocoWarnings scoped;
+    mju_warning("expected here");
+    ASSERT_EQ(scoped.warnings().size(), 1u);
+    EXPECT_EQ(scoped.warnings()[0], "expected here");
+  }
+  EXPECT_NONFATAL_FAILURE(mju_warning("after the scope"), "after the scope");
 }
 
 }  // namespace

@@ -185,9 +185,9 @@ const MetricCatalogue& DatasetCellMetrics() {
       {"box3d_size_err_mm_max", "mm", P, "largest extent error of an estimated 3D box"},
       {"box3d_estimated_share", "1", P, "parts whose 3D box could be estimated"},
       {"acquisition_s_per_sample", "s", P, "simulated robot time per exported image"},
-      {"render_ms_per_sample", "ms", P, "render time per exported image"},
-      {"annotation_ms_per_sample", "ms", P, "annotation time per exported image"},
-      {"storage_ms_per_sample", "ms", P, "export time per exported image"},
+      {"render_ms_per_sample", "ms", P, "render time per exported image", true},
+      {"annotation_ms_per_sample", "ms", P, "annotation time per exported image", true},
+      {"storage_ms_per_sample", "ms", P, "export time per exported image", true},
   };
   return k;
 }

@@ -27,8 +27,8 @@ const MetricCatalogue& FurnitureMetrics() {
       {"success_rate_far_goals", "1", Pooling::kMean, "success_rate of runs whose goal is >= 5.5 m from the camera"},
       {"steady_state_translation_near_m", "m", Pooling::kMean, "steady_state_translation_m of near-goal runs"},
       {"steady_state_translation_far_m", "m", Pooling::kMean, "steady_state_translation_m of far-goal runs"},
-      {"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second"},
-      {"timing_*_ms", "ms", Pooling::kMean, "mean wall time of a pipeline stage per call"},
+      {"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second", true},
+      {"timing_*_ms", "ms", Pooling::kMean, "mean wall time of a pipeline stage per call", true},
   };
   return k;
 }

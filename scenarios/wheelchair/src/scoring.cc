@@ -82,7 +82,7 @@ const MetricCatalogue& WheelchairMetrics() {
     c.Add({"wheel_yaw_drift_deg_max", "deg", Pooling::kMax, "wheel-odometry end-point heading error"});
     c.Add({"distance_m_mean", "m", Pooling::kMean, "distance driven"});
     c.Add({"frames", "count", Pooling::kSum, "camera frames"});
-    c.Add({"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second"});
+    c.Add({"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second", true});
     return c;
   }();
   return k;

@@ -26,6 +26,7 @@ struct MetricSpec {
   std::string unit;  // "m", "deg", "s", "ms", "cm", "mm", "%", "1" (a ratio or rate), "count"
   Pooling pooling = Pooling::kMean;
   std::string description;
+  bool wall_clock = false;  // measures the host's speed (timings, real-time factor): not a function of the seed
 };
 
 class MetricCatalogue {
