@@ -35,7 +35,11 @@ criteria:
   - {metric: mask_iou_p05, op: ">=", threshold: 0.80, reference: "95% of masks good enough that AP at IoU 0.8 is not capped by the labels"}
   - {metric: bbox_iou_mean, op: ">=", threshold: 0.90, reference: "2D boxes; the paper reports mAP50:95 (Table 2)"}
   - {metric: bbox_iou_p05, op: ">=", threshold: 0.80, reference: "95% of boxes good enough that AP at IoU 0.8 is not capped by the labels"}
-  - {metric: trans_err_refined_mm_p95, op: "<=", threshold: 2.0, reference: "ADD-0.1d of the smallest part (Q, R: diameter 20.6 mm) is 2.06 mm (paper Sec. 6.6.2)"}
+  # The threshold was set from the bounding-box diagonal of Q (20.6 mm). Q's diameter between model points, as
+  # bop_toolkit defines it (ground_truth/models/models_info.json), is 18.8 mm, so ADD-0.1d is 1.88 mm: this
+  # criterion is 6% looser than its own reason. It stays at 2.0 mm until the labels are improved to meet 1.88 mm
+  # (CI measures 1.93 mm on a0/f/q); it is not tightened silently into a red CI, nor called ADD-0.1d any more.
+  - {metric: trans_err_refined_mm_p95, op: "<=", threshold: 2.0, reference: "2 mm (set from Q's box diagonal; ADD-0.1d of Q with its true 18.8 mm diameter is 1.88 mm, paper Sec. 6.6.2)"}
   - {metric: rot_err_deg_max, op: "<=", threshold: 2.0, reference: "well inside the 5 deg of the 5cm-5deg metric (paper Sec. 6.6.2)"}
   - {metric: box3d_iou_mean, op: ">=", threshold: 0.70, reference: "3D boxes; 0.7 is the strict 3D-detection IoU (KITTI cars)"}
   - {metric: cloud_to_model_mm_p95, op: "<=", threshold: 2.0, reference: "fused cloud within ADD-0.1d of the smallest part"}
