@@ -76,7 +76,10 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
     if (!out) throw std::runtime_error("cannot open '" + tmp + "' for writing: " + std::strerror(errno));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
-    if (!out) throw std::runtime_error("failed writing '" + tmp + "'");
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("failed writing '" + tmp + "'");
+    }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = std::strerror(errno);

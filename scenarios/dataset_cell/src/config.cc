@@ -96,17 +96,12 @@ const std::initializer_list<const char*> kFaultKeys = {"hand_eye_translation_mm"
 
 DatasetScenarioConfig LoadDatasetScenario(const std::string& path) {
   DatasetScenarioConfig c;
-  c.file = path;
-  const YAML::Node root = yaml_detail::LoadScenarioFile(path);
-  const fs::path dir = fs::path(path).parent_path();
-  Fields f(path, "", root,
-           {"kind", "name", "description", "scene", "models_dir", "arm", "object_pose", "parts", "ci_parts", "seed",
-            "camera", "calibration", "motion", "viewpoints", "annotation", "faults", "cases", "criteria"});
-  yaml_detail::CheckKind(f, "dataset_cell");
+  yaml_detail::ScenarioFile file(path, "dataset_cell",
+                                 {"arm", "object_pose", "parts", "ci_parts", "seed", "camera", "calibration", "motion",
+                                  "viewpoints", "annotation", "faults", "cases"});
+  Fields& f = file.fields();
+  static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
   c.calibration_error = ReadCalibrationError(f, "calibration", /*extrinsics=*/false);
-  c.name = f.Required<std::string>("name");
-  f.Optional("description", &c.description);
-  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
   auto model_file = [&](const std::string& sub, const std::string& name, const std::string& field) {
     const fs::path p = fs::path(c.models_dir) / sub / (name + ".xml");
     if (!fs::is_regular_file(p)) f.Fail(field, "unknown model '" + name + "' (no " + p.string() + ")");
@@ -207,13 +202,7 @@ DatasetScenarioConfig LoadDatasetScenario(const std::string& path) {
     if (c.width < 16 || c.height < 16 || c.width > 4096 || c.height > 4096) {
       k.Fail("camera.width/height", "must be within 16..4096 pixels");
     }
-    std::string noise = "active_stereo";
-    k.Optional("depth_noise", &noise);
-    try {
-      c.depth_noise.kind = sim::ParseDepthNoiseKind(noise);
-    } catch (const std::invalid_argument& e) {
-      k.Fail("camera.depth_noise", e.what());
-    }
+    c.depth_noise.kind = yaml_detail::ReadParsed(k, "depth_noise", "active_stereo", sim::ParseDepthNoiseKind);
     c.depth_noise.stereo.min_range_m = k.Positive("min_range_m", 0.11);
   } else {
     c.depth_noise.kind = sim::DepthNoiseKind::kActiveStereo;

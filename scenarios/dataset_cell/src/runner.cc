@@ -18,6 +18,7 @@
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/stated_calibration.h"
 #include "scenarios/core/stream_seed.h"
+#include "scenarios/core/text_format.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/instance_geometry.h"
 #include "sim/simulated_arm.h"
@@ -597,14 +598,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
     WriteBopModels(bop.string(), models_auto);
     WriteBopModels(gt.string(), models_gt);
     coco.Write((root / "coco" / "annotations.json").string());
-    {
-      const std::string list = (yolo / "train.txt").string();
-      std::ofstream f(list + ".tmp");
-      f << yolo_list.str();
-      f.close();
-      if (!f) throw std::runtime_error(list + ": cannot write");
-      fs::rename(list + ".tmp", list);
-    }
+    WriteFileAtomically((yolo / "train.txt").string(), yolo_list.str());
     // No `path`: Ultralytics then roots the dataset at data.yaml's folder, wherever the dataset is moved
     // (an absolute path written now would name the staging folder DIR.partial).
     WriteYoloDataYaml((yolo / "data.yaml").string(), "", "train.txt", "train.txt", yolo_names);

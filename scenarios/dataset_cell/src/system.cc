@@ -165,20 +165,16 @@ class DatasetCellScenario : public Scenario {
   std::unique_ptr<DatasetRunner> runner_;
 };
 
-class DatasetCellSystem : public ScenarioSystem {
- public:
-  std::string kind() const override { return "dataset_cell"; }
-  std::string description() const override {
-    return "UR5 eye-in-hand cell rendering and labelling a part dataset (ref 003): label accuracy, BOP/COCO/YOLO";
-  }
-  std::unique_ptr<Scenario> Load(const std::string& file) const override {
-    return std::make_unique<DatasetCellScenario>(LoadDatasetScenario(file));
-  }
-  MetricCatalogue Metrics() const override { return DatasetCellMetrics(); }
-};
+std::unique_ptr<Scenario> Load(const std::string& file) {
+  return std::make_unique<DatasetCellScenario>(LoadDatasetScenario(file));
+}
 
 }  // namespace
 
-std::unique_ptr<ScenarioSystem> MakeDatasetCellSystem() { return std::make_unique<DatasetCellSystem>(); }
+std::unique_ptr<ScenarioSystem> MakeDatasetCellSystem() {
+  return std::make_unique<BasicScenarioSystem>(
+      "dataset_cell", "UR5 eye-in-hand cell rendering and labelling a part dataset (ref 003): label accuracy, BOP/COCO/YOLO",
+      Load, DatasetCellMetrics);
+}
 
 }  // namespace scenarios

@@ -116,35 +116,20 @@ void ReadCamera(Fields f, CameraConfig* c) {
   }
   c->rate_hz = f.Positive("rate_hz", c->rate_hz);
   c->latency_s = f.NonNegative("latency_s", c->latency_s);
-  std::string noise = "tof";
-  f.Optional("depth_noise", &noise);
-  try {
-    c->depth_noise.kind = sim::ParseDepthNoiseKind(noise);
-  } catch (const std::invalid_argument& e) {
-    f.Fail(f.Path("depth_noise"), e.what());
-  }
+  c->depth_noise.kind = yaml_detail::ReadParsed(f, "depth_noise", "tof", sim::ParseDepthNoiseKind);
 }
 
 }  // namespace
 
 FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
   FurnitureScenarioConfig c;
-  c.file = path;
-  const YAML::Node root = yaml_detail::LoadScenarioFile(path);
-  const fs::path dir = fs::path(path).parent_path();
-  Fields f(path, "", root,
-           {"kind", "name", "description", "scene", "models_dir", "duration_s", "seeds", "ci_seeds", "camera", "calibration", "detector",
-            "perception", "control", "scoring", "static_objects", "robots", "criteria"});
-  yaml_detail::CheckKind(f, "furniture");
-  c.name = f.Required<std::string>("name");
-  f.Optional("description", &c.description);
-  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
+  yaml_detail::ScenarioFile file(path, "furniture",
+                                 {"duration_s", "seeds", "ci_seeds", "camera", "calibration", "detector", "perception",
+                                  "control", "scoring", "static_objects", "robots"});
+  Fields& f = file.fields();
+  static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
   c.duration_s = f.Positive("duration_s", c.duration_s);
-  f.Optional("seeds", &c.seeds);
-  c.ci_seeds = c.seeds;
-  f.Optional("ci_seeds", &c.ci_seeds);
-  if (c.seeds < 1) f.Fail("seeds", "must be >= 1");
-  if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..seeds");
+  file.ReadSeeds(&c.seeds, &c.ci_seeds);
 
   if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise"}), &c.camera);
   c.calibration_error = ReadCalibrationError(f, "calibration");

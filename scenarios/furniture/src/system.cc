@@ -55,15 +55,10 @@ FurnitureFrameHook FrameWriter(const fs::path& dir, int every) {
 
 class FurnitureScenario : public Scenario {
  public:
-  explicit FurnitureScenario(FurnitureScenarioConfig config) : config_(std::move(config)) {
-    info_.kind = "furniture";
-    info_.file = config_.file;
-    info_.name = config_.name;
-    info_.description = config_.description;
-    info_.seeds = config_.seeds;
-    info_.ci_seeds = config_.ci_seeds;
-    info_.criteria = config_.criteria;
-  }
+  explicit FurnitureScenario(FurnitureScenarioConfig config)
+      : config_(std::move(config)),
+        info_{"furniture", config_.file, config_.name, config_.description, config_.seeds, config_.ci_seeds, 0, "seed",
+              config_.criteria} {}
 
   const ScenarioInfo& info() const override { return info_; }
   const MetricCatalogue& metrics() const override { return FurnitureMetrics(); }
@@ -117,20 +112,16 @@ class FurnitureScenario : public Scenario {
   std::unique_ptr<FurnitureRunner> runner_;
 };
 
-class FurnitureSystem : public ScenarioSystem {
- public:
-  std::string kind() const override { return "furniture"; }
-  std::string description() const override {
-    return "omni robots carrying furniture, tracked by a fixed RGB-D camera (ref 000): ATE, closed-loop success";
-  }
-  std::unique_ptr<Scenario> Load(const std::string& file) const override {
-    return std::make_unique<FurnitureScenario>(LoadFurnitureScenario(file));
-  }
-  MetricCatalogue Metrics() const override { return FurnitureMetrics(); }
-};
+std::unique_ptr<Scenario> Load(const std::string& file) {
+  return std::make_unique<FurnitureScenario>(LoadFurnitureScenario(file));
+}
 
 }  // namespace
 
-std::unique_ptr<ScenarioSystem> MakeFurnitureSystem() { return std::make_unique<FurnitureSystem>(); }
+std::unique_ptr<ScenarioSystem> MakeFurnitureSystem() {
+  return std::make_unique<BasicScenarioSystem>(
+      "furniture", "omni robots carrying furniture, tracked by a fixed RGB-D camera (ref 000): ATE, closed-loop success",
+      Load, FurnitureMetrics);
+}
 
 }  // namespace scenarios

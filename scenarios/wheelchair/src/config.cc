@@ -71,18 +71,13 @@ void ReadDetectorClass(Fields f, sim::BoxDetectorClassConfig* k) {
 
 WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
   WheelchairScenarioConfig c;
-  c.file = path;
-  const YAML::Node root = yaml_detail::LoadScenarioFile(path);
-  const fs::path dir = fs::path(path).parent_path();
-  Fields f(path, "", root,
-           {"kind", "name", "description", "scene", "models_dir", "robot", "seeds", "ci_seeds", "duration_s", "camera", "calibration",
-            "objects", "detector", "box_depth", "tracker", "map", "odometry", "encoders", "start", "drive", "approach",
-            "scoring", "criteria"});
-  yaml_detail::CheckKind(f, "wheelchair");
+  yaml_detail::ScenarioFile file(path, "wheelchair",
+                                 {"robot", "seeds", "ci_seeds", "duration_s", "camera", "calibration", "objects",
+                                  "detector", "box_depth", "tracker", "map", "odometry", "encoders", "start", "drive",
+                                  "approach", "scoring"});
+  Fields& f = file.fields();
+  static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
   c.calibration_error = ReadCalibrationError(f, "calibration");
-  c.name = f.Required<std::string>("name");
-  f.Optional("description", &c.description);
-  yaml_detail::ReadSceneAndModels(f, dir, &c.scene_file, &c.models_dir);
 
   if (f.Has("robot")) {
     Fields r(path, "robot", f.Node("robot"), {"model", "camera", "camera_site", "base_site"});
@@ -96,11 +91,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
     f.Fail("robot.model", "unknown model '" + c.robot_model + "' (no " + robot_file.string() + ")");
   }
 
-  f.Optional("seeds", &c.seeds);
-  c.ci_seeds = c.seeds;
-  f.Optional("ci_seeds", &c.ci_seeds);
-  if (c.seeds < 1) f.Fail("seeds", "must be >= 1");
-  if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..seeds");
+  file.ReadSeeds(&c.seeds, &c.ci_seeds);
   c.duration_s = f.Positive("duration_s", c.duration_s);
 
   c.depth_noise.kind = sim::DepthNoiseKind::kActiveStereo;
@@ -116,13 +107,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
     }
     c.camera_rate_hz = k.Positive("rate_hz", c.camera_rate_hz);
     c.control_rate_hz = k.Positive("control_rate_hz", c.control_rate_hz);
-    std::string noise = "active_stereo";
-    k.Optional("depth_noise", &noise);
-    try {
-      c.depth_noise.kind = sim::ParseDepthNoiseKind(noise);
-    } catch (const std::invalid_argument& e) {
-      k.Fail("camera.depth_noise", e.what());
-    }
+    c.depth_noise.kind = yaml_detail::ReadParsed(k, "depth_noise", "active_stereo", sim::ParseDepthNoiseKind);
     auto& s = c.depth_noise.stereo;
     s.min_range_m = k.Positive("min_range_m", s.min_range_m);
     s.max_range_m = k.Positive("max_range_m", s.max_range_m);

@@ -80,15 +80,10 @@ constexpr ReferenceFigure kReference[] = {
 
 class WheelchairScenario : public Scenario {
  public:
-  explicit WheelchairScenario(WheelchairScenarioConfig config) : config_(std::move(config)) {
-    info_.kind = "wheelchair";
-    info_.file = config_.file;
-    info_.name = config_.name;
-    info_.description = config_.description;
-    info_.seeds = config_.seeds;
-    info_.ci_seeds = config_.ci_seeds;
-    info_.criteria = config_.criteria;
-  }
+  explicit WheelchairScenario(WheelchairScenarioConfig config)
+      : config_(std::move(config)),
+        info_{"wheelchair", config_.file, config_.name, config_.description, config_.seeds, config_.ci_seeds, 0, "seed",
+              config_.criteria} {}
 
   const ScenarioInfo& info() const override { return info_; }
   const MetricCatalogue& metrics() const override { return WheelchairMetrics(); }
@@ -261,20 +256,16 @@ class WheelchairScenario : public Scenario {
   std::unique_ptr<WheelchairRunner> runner_;
 };
 
-class WheelchairSystem : public ScenarioSystem {
- public:
-  std::string kind() const override { return "wheelchair"; }
-  std::string description() const override {
-    return "smart wheelchair mapping doors and handles and approaching a door (ref 001): detection, depth, MOT, map";
-  }
-  std::unique_ptr<Scenario> Load(const std::string& file) const override {
-    return std::make_unique<WheelchairScenario>(LoadWheelchairScenario(file));
-  }
-  MetricCatalogue Metrics() const override { return WheelchairMetrics(); }
-};
+std::unique_ptr<Scenario> Load(const std::string& file) {
+  return std::make_unique<WheelchairScenario>(LoadWheelchairScenario(file));
+}
 
 }  // namespace
 
-std::unique_ptr<ScenarioSystem> MakeWheelchairSystem() { return std::make_unique<WheelchairSystem>(); }
+std::unique_ptr<ScenarioSystem> MakeWheelchairSystem() {
+  return std::make_unique<BasicScenarioSystem>(
+      "wheelchair", "smart wheelchair mapping doors and handles and approaching a door (ref 001): detection, depth, MOT, map",
+      Load, WheelchairMetrics);
+}
 
 }  // namespace scenarios

@@ -103,4 +103,22 @@ class ScenarioSystem {
   virtual MetricCatalogue Metrics() const = 0;
 };
 
+// A system from its two parts, a loader and a catalogue: what every system so far is.
+class BasicScenarioSystem : public ScenarioSystem {
+ public:
+  using Loader = std::unique_ptr<Scenario> (*)(const std::string& file);
+  using Catalogue = const MetricCatalogue& (*)();
+  BasicScenarioSystem(std::string kind, std::string description, Loader load, Catalogue metrics)
+      : kind_(std::move(kind)), description_(std::move(description)), load_(load), metrics_(metrics) {}
+  std::string kind() const override { return kind_; }
+  std::string description() const override { return description_; }
+  std::unique_ptr<Scenario> Load(const std::string& file) const override { return load_(file); }
+  MetricCatalogue Metrics() const override { return metrics_(); }
+
+ private:
+  std::string kind_, description_;
+  Loader load_;
+  Catalogue metrics_;
+};
+
 }  // namespace scenarios

@@ -37,7 +37,9 @@ class Fields {
  public:
   Fields(const std::string& file, const std::string& path, const YAML::Node& node,
          std::initializer_list<const char*> allowed)
-      : file_(file), path_(path), node_(node), allowed_(allowed.begin(), allowed.end()) {
+      : Fields(file, path, node, std::set<std::string>(allowed.begin(), allowed.end())) {}
+  Fields(const std::string& file, const std::string& path, const YAML::Node& node, std::set<std::string> allowed)
+      : file_(file), path_(path), node_(node), allowed_(std::move(allowed)) {
     if (!node.IsMap()) Fail(path.empty() ? "(top level)" : path, "expected a mapping");
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
@@ -110,13 +112,6 @@ class Fields {
   std::set<std::string> allowed_;
 };
 
-// The top level of a scenario file of `kind`: the mapping with the allowed keys ("kind" is added), whose `kind`
-// must be present and equal `kind`.
-inline void CheckKind(Fields& f, const std::string& kind) {
-  const std::string k = f.Required<std::string>("kind");
-  if (k != kind) f.Fail("kind", "expected '" + kind + "', got '" + k + "'");
-}
-
 // The scene file (`scene`, relative to the scenario file; it must exist) and the models folder (`models_dir`, relative
 // to the scenario file, or ../models beside the scene), shared by every scenario kind.
 inline void ReadSceneAndModels(Fields& f, const std::filesystem::path& scenario_dir, std::string* scene_file,
@@ -127,6 +122,62 @@ inline void ReadSceneAndModels(Fields& f, const std::filesystem::path& scenario_
                     ? (scenario_dir / f.Required<std::string>("models_dir")).lexically_normal().string()
                     : (std::filesystem::path(*scene_file).parent_path() / "../models").lexically_normal().string();
 }
+
+// The part of every scenario file the core reads (ScenarioFile); each system's config derives from it.
+struct ScenarioHead {
+  std::string file;         // the YAML it came from
+  std::string name;         // e.g. "furniture/two_chairs_swap"
+  std::string description;
+  std::string scene_file;   // resolved path
+  std::string models_dir;   // resolved path
+};
+
+// A value named by a string key, parsed by `parse` (which throws std::invalid_argument, with the known names, for
+// an unknown one): `fallback` when the key is absent.
+template <typename Parse>
+auto ReadParsed(Fields& f, const std::string& key, const std::string& fallback, Parse parse) {
+  std::string text = fallback;
+  f.Optional(key, &text);
+  try {
+    return parse(text);
+  } catch (const std::invalid_argument& e) {
+    f.Fail(f.Path(key), e.what());
+  }
+}
+
+// The top level of a scenario file and the keys every kind has: `kind` (must be the loader's), name, description,
+// scene and models_dir, read on opening; criteria is left for the loader to read last.
+class ScenarioFile {
+ public:
+  ScenarioFile(const std::string& path, const std::string& kind, std::initializer_list<const char*> own_keys)
+      : fields_(path, "", LoadScenarioFile(path), Keys(own_keys)) {
+    const std::string k = fields_.Required<std::string>("kind");
+    if (k != kind) fields_.Fail("kind", "expected '" + kind + "', got '" + k + "'");
+    head_.file = path;
+    head_.name = fields_.Required<std::string>("name");
+    fields_.Optional("description", &head_.description);
+    ReadSceneAndModels(fields_, std::filesystem::path(path).parent_path(), &head_.scene_file, &head_.models_dir);
+  }
+  Fields& fields() { return fields_; }
+  const ScenarioHead& head() const { return head_; }
+  // `seeds` (>= 1) and `ci_seeds` (1..seeds, default seeds) into the given defaults.
+  void ReadSeeds(int* seeds, int* ci_seeds) {
+    fields_.Optional("seeds", seeds);
+    *ci_seeds = *seeds;
+    fields_.Optional("ci_seeds", ci_seeds);
+    if (*seeds < 1) fields_.Fail("seeds", "must be >= 1");
+    if (*ci_seeds < 1 || *ci_seeds > *seeds) fields_.Fail("ci_seeds", "must be within 1..seeds");
+  }
+
+ private:
+  static std::set<std::string> Keys(std::initializer_list<const char*> own) {
+    std::set<std::string> keys(own.begin(), own.end());
+    keys.insert({"kind", "name", "description", "scene", "models_dir", "criteria"});
+    return keys;
+  }
+  Fields fields_;
+  ScenarioHead head_;
+};
 
 // The pass criteria list, shared by every scenario kind: metric, "<=" or ">=", threshold, reference.
 inline std::vector<CriterionConfig> ReadCriteria(Fields& f, const std::string& key) {

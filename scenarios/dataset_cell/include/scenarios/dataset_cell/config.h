@@ -16,6 +16,7 @@
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
+#include "scenarios/core/yaml_fields.h"
 #include "sim/depth_sensor_model.h"
 
 namespace scenarios {
@@ -38,12 +39,7 @@ struct DatasetCase {
   std::vector<CriterionConfig> criteria;  // the scenario's criteria, plus the case's own
 };
 
-struct DatasetScenarioConfig {
-  std::string file;
-  std::string name;
-  std::string description;
-  std::string scene_file;
-  std::string models_dir;
+struct DatasetScenarioConfig : yaml_detail::ScenarioHead {
   std::string arm_model = "ur5";
   std::string tool_model = "d435_eye_in_hand";
   std::string camera_name = "color";  // camera in the tool model

@@ -16,6 +16,7 @@
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
+#include "scenarios/core/yaml_fields.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/simulated_keypoint_detector.h"
 #include "sim/simulated_omni_drive.h"
@@ -76,12 +77,7 @@ struct ScoringConfig {
   double settle_s = 3.0;
 };
 
-struct FurnitureScenarioConfig {
-  std::string file;  // the YAML it came from
-  std::string name;
-  std::string description;
-  std::string scene_file;  // resolved path
-  std::string models_dir;  // resolved path
+struct FurnitureScenarioConfig : yaml_detail::ScenarioHead {
   double duration_s = 30.0;
   int seeds = 1;
   int ci_seeds = 1;

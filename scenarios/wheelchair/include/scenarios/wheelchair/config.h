@@ -17,6 +17,7 @@
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
+#include "scenarios/core/yaml_fields.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/simulated_box_detector.h"
 #include "sim/simulated_tracking_odometry.h"
@@ -41,12 +42,7 @@ struct WheelchairApproachConfig {
   double handle_max_distance_m = 0.8;  // control::SelectHandle
 };
 
-struct WheelchairScenarioConfig {
-  std::string file;
-  std::string name;
-  std::string description;
-  std::string scene_file;
-  std::string models_dir;
+struct WheelchairScenarioConfig : yaml_detail::ScenarioHead {
   std::string robot_model = "wheelchair";  // models/robots/<model>.xml
   std::string camera = "d435_color";       // camera of the robot model
   std::string camera_site = "d435";        // its optical frame (mounting calibration)
