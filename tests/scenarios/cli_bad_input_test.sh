@@ -126,6 +126,11 @@ expect_bad_input unknown_flag "" "--bogus" run "$valid" --bogus
 expect_bad_input malformed_seed "$valid" "--seed" run "$valid" --seed 2-x
 expect_bad_input seed_and_seeds "" "--seed" run "$valid" --seed 2 --seeds 3
 
+# A calibration error in the wrong unit (the file says mm).
+bad_cal="$scratch/calibration_unit.yaml"
+valid_scenario "$scene" | sed 's/^control: /calibration: {translation_error_m: 0.005}\ncontrol: /' >"$bad_cal"
+expect_bad_input calibration_unit "$bad_cal" "calibration.translation_error_m" run "$bad_cal"
+
 # The kind: missing, or one no system registered.
 no_kind="$scratch/no_kind.yaml"
 valid_scenario "$scene" | sed '/^kind: furniture$/d' >"$no_kind"
@@ -169,6 +174,10 @@ expect_bad_input dataset_part_out_of_view "$bad_ds" "viewpoints" dataset "$bad_d
 good_ds="$scratch/dataset_valid.yaml"
 valid_dataset >"$good_ds"
 expect_bad_input dataset_no_such_case "$good_ds" "--seed" run "$good_ds" --seed 2
+# The dataset cell's extrinsics are its hand-eye calibration (faults.hand_eye_*), not the calibration block.
+bad_ds="$scratch/dataset_calibration_extrinsics.yaml"
+valid_dataset | sed 's/^parts: /calibration: {rotation_error_deg: 1}\nparts: /' >"$bad_ds"
+expect_bad_input dataset_calibration_extrinsics "$bad_ds" "calibration.rotation_error_deg" run "$bad_ds"
 expect_bad_input run_via_dataset "$valid" "kind" dataset "$valid"
 
 # Wheelchair scenarios (kind: wheelchair, `testbed run`): a valid one, then one broken thing each. The target and the

@@ -45,7 +45,7 @@ CalibrationErrorConfig ReadCalibrationError(yaml_detail::Fields& f, const std::s
   if (!extrinsics) {
     for (const char* field : {"translation_error_mm", "rotation_error_deg"}) {
       if (k.Has(field)) {
-        k.Fail(k.Path(field), "not for this kind: its camera's extrinsics come from the hand-eye calibration (faults)");
+        k.Fail(k.Path(field), "not for this kind: its camera's extrinsics are the hand-eye calibration, whose error is faults.hand_eye_*");
       }
     }
     return c;
