@@ -166,5 +166,60 @@ TEST(DifferentialDriveOdometry, RejectsBadInput) {
   EXPECT_THROW(DifferentialDriveOdometry{bad}, ControllerConfigError);
 }
 
+// The default geometry's limits: 1 m/s, 1.2 rad/s, 0.8 m/s^2, 1.5 rad/s^2.
+TEST(DifferentialDriveRateLimiter, StepsTowardTheTargetByAtMostAccelTimesDt) {
+  DifferentialDriveRateLimiter limiter;
+  EXPECT_EQ(limiter.v_mps(), 0.0);
+  EXPECT_EQ(limiter.omega_radps(), 0.0);
+  limiter.Step(1.0, -1.0, 0.1);  // 0.8 * 0.1 and 1.5 * 0.1 per step
+  EXPECT_NEAR(limiter.v_mps(), 0.08, 1e-12);
+  EXPECT_NEAR(limiter.omega_radps(), -0.15, 1e-12);
+  limiter.Step(1.0, -1.0, 0.1);
+  EXPECT_NEAR(limiter.v_mps(), 0.16, 1e-12);
+  EXPECT_NEAR(limiter.omega_radps(), -0.30, 1e-12);
+  // A target closer than one step's change is reached exactly.
+  limiter.Step(0.2, -0.35, 0.1);
+  EXPECT_NEAR(limiter.v_mps(), 0.2, 1e-12);
+  EXPECT_NEAR(limiter.omega_radps(), -0.35, 1e-12);
+  // Slowing down is limited too, and the step scales with dt: 0.8 * 0.05 and 1.5 * 0.05.
+  limiter.Step(-0.5, 0.0, 0.05);
+  EXPECT_NEAR(limiter.v_mps(), 0.16, 1e-12);
+  EXPECT_NEAR(limiter.omega_radps(), -0.275, 1e-12);
+}
+
+TEST(DifferentialDriveRateLimiter, SaturatesAtTheMaxSpeeds) {
+  DifferentialDriveRateLimiter limiter;
+  limiter.Step(5.0, -5.0, 10.0);  // a step long enough to reach any speed: the limits hold
+  EXPECT_DOUBLE_EQ(limiter.v_mps(), 1.0);
+  EXPECT_DOUBLE_EQ(limiter.omega_radps(), -1.2);
+  limiter.Step(5.0, -5.0, 0.1);
+  EXPECT_DOUBLE_EQ(limiter.v_mps(), 1.0);
+  EXPECT_DOUBLE_EQ(limiter.omega_radps(), -1.2);
+  limiter.Step(-5.0, 5.0, 10.0);
+  EXPECT_DOUBLE_EQ(limiter.v_mps(), -1.0);
+  EXPECT_DOUBLE_EQ(limiter.omega_radps(), 1.2);
+  // A geometry with other limits saturates at those.
+  DifferentialDriveGeometry g;
+  g.max_linear_mps = 0.4;
+  g.max_angular_radps = 0.7;
+  DifferentialDriveRateLimiter slow(g);
+  slow.Step(2.0, 2.0, 10.0);
+  EXPECT_DOUBLE_EQ(slow.v_mps(), 0.4);
+  EXPECT_DOUBLE_EQ(slow.omega_radps(), 0.7);
+}
+
+TEST(DifferentialDriveRateLimiter, ResetZeroesTheState) {
+  DifferentialDriveRateLimiter limiter;
+  limiter.Step(0.6, 0.9, 1.0);
+  ASSERT_NE(limiter.v_mps(), 0.0);
+  ASSERT_NE(limiter.omega_radps(), 0.0);
+  limiter.Reset();
+  EXPECT_EQ(limiter.v_mps(), 0.0);
+  EXPECT_EQ(limiter.omega_radps(), 0.0);
+  limiter.Step(1.0, 1.0, 0.1);  // ramps up from rest again
+  EXPECT_NEAR(limiter.v_mps(), 0.08, 1e-12);
+  EXPECT_NEAR(limiter.omega_radps(), 0.15, 1e-12);
+}
+
 }  // namespace
 }  // namespace control

@@ -11,7 +11,9 @@ foreach(name
     box_depth_test
     hungarian_assignment_test
     sort_tracker_test
-    semantic_map_test)
+    semantic_map_test
+    track_binding_test
+    box_placement_test)
   add_executable(perception_${name} ${name}.cc)
   target_link_libraries(perception_${name} PRIVATE testbed::perception GTest::gtest_main testbed_warnings)
   gtest_discover_tests(perception_${name} TEST_PREFIX "perception.")

@@ -10,7 +10,9 @@ foreach(name
     dataset_cell_test
     simulated_box_detector_test
     simulated_tracking_odometry_test
-    wheelchair_model_test)
+    wheelchair_model_test
+    simulated_differential_drive_test
+    world_queries_test)
   add_executable(sim_${name} ${name}.cc)
   # The deployable libraries too: some tests check the simulator against them (e.g. the drive's kinematics).
   target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception testbed::mujoco_gtest_main

@@ -1,12 +1,14 @@
 // The Omnibot's simulated drive train (sim/simulated_omni_drive.h) on the living room: wheel geometry
 // read from the model, first-order motor response with saturation, and the base following the
-// wheels' twist in its own heading.
+// wheels' twist in its own heading; the drive's own forward kinematics agree with control/'s.
 #include "sim/simulated_omni_drive.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <optional>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "control/omni_wheel_kinematics.h"
@@ -91,6 +93,62 @@ TEST_F(SimulatedOmniDriveTest, CommandsBeyondTheMotorLimitAreClipped) {
   EXPECT_NEAR(drive.wheel_speeds()[1], -6.0, 1e-3);
   EXPECT_NEAR(drive.wheel_speeds()[2], 3.0, 1e-3);
   EXPECT_THROW(drive.CommandWheelSpeeds({1.0, 1.0}), std::invalid_argument);
+}
+
+// The twist the drive commands, in the robot's frame: the planar joints' velocity targets (world axes) turned back
+// by the robot's yaw.
+common::BodyTwist AppliedTwist(const World& world, const std::string& robot) {
+  const World::RobotHandles h = world.Robot(robot);
+  const mjData* d = world.data();
+  const double yaw = d->qpos[h.qpos_adr[2]];
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const double vx_world = d->ctrl[h.actuator[0]], vy_world = d->ctrl[h.actuator[1]];
+  return {c * vx_world + s * vy_world, -s * vx_world + c * vy_world, d->ctrl[h.actuator[2]]};
+}
+
+// The simulator's forward kinematics (its own QR solve from the wheel sites) and control/'s (OmniWheelKinematics'
+// pseudo-inverse) are independent implementations: for the same wheel speeds they give the same twist.
+TEST_F(SimulatedOmniDriveTest, AppliedTwistEqualsControlsForwardKinematicsForRandomWheelSpeeds) {
+  OmniMotorConfig motor;
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> speed(-7.0, 7.0), angle(-common::kPi, common::kPi);
+  for (int trial = 0; trial < 25; ++trial) {
+    world_.SetRobotPose("bot", {0.2, -0.3, angle(rng)});
+    world_.Forward();
+    SimulatedOmniDrive drive(world_, "bot", motor);
+    const control::OmniWheelKinematics kinematics(drive.geometry());
+    drive.CommandWheelSpeeds({speed(rng), speed(rng), speed(rng)});
+    for (int k = 0; k < 3; ++k) {  // the motors on their way: compare at the speeds they actually turn at
+      drive.Apply(world_, 0.01);
+      const common::BodyTwist expected = kinematics.Twist(drive.wheel_speeds());
+      const common::BodyTwist applied = AppliedTwist(world_, "bot");
+      SCOPED_TRACE("trial " + std::to_string(trial) + " step " + std::to_string(k));
+      ASSERT_GT(std::abs(expected.vx) + std::abs(expected.vy) + std::abs(expected.wz), 1e-3);
+      EXPECT_NEAR(applied.vx, expected.vx, 1e-12);
+      EXPECT_NEAR(applied.vy, expected.vy, 1e-12);
+      EXPECT_NEAR(applied.wz, expected.wz, 1e-12);
+    }
+  }
+}
+
+// control/'s inverse kinematics fed to the simulated drive: once the motors settled, the base gets that twist.
+TEST_F(SimulatedOmniDriveTest, ControlsWheelSpeedsReproduceTheTwistOnceTheMotorsSettled) {
+  OmniMotorConfig motor;  // tau 0.08 s
+  world_.SetRobotPose("bot", {0.0, 0.0, 2.2});
+  world_.Forward();
+  SimulatedOmniDrive drive(world_, "bot", motor);
+  const control::OmniWheelKinematics kinematics(drive.geometry());
+  for (const common::BodyTwist twist : {common::BodyTwist{0.2, 0.0, 0.0}, common::BodyTwist{-0.1, 0.15, 0.0},
+                                        common::BodyTwist{0.0, 0.0, 0.8}, common::BodyTwist{0.12, -0.07, -0.5}}) {
+    const std::vector<double> wheels = kinematics.WheelSpeeds(twist);
+    for (double w : wheels) ASSERT_LT(std::abs(w), motor.max_wheel_speed_radps);  // not clipped
+    drive.CommandWheelSpeeds(wheels);
+    for (int k = 0; k < 1000; ++k) drive.Apply(world_, 0.01);  // 125 time constants
+    const common::BodyTwist applied = AppliedTwist(world_, "bot");
+    EXPECT_NEAR(applied.vx, twist.vx, 1e-9);
+    EXPECT_NEAR(applied.vy, twist.vy, 1e-9);
+    EXPECT_NEAR(applied.wz, twist.wz, 1e-9);
+  }
 }
 
 class ForwardTwist : public SimulatedOmniDriveTest, public ::testing::WithParamInterface<double> {};

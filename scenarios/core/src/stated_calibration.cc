@@ -45,7 +45,8 @@ CalibrationErrorConfig ReadCalibrationError(yaml_detail::Fields& f, const std::s
   if (!extrinsics) {
     for (const char* field : {"translation_error_mm", "rotation_error_deg"}) {
       if (k.Has(field)) {
-        k.Fail(k.Path(field), "not for this kind: its camera's extrinsics are the hand-eye calibration, whose error is faults.hand_eye_*");
+        k.Fail(k.Path(field),
+               "not for this kind: its camera's extrinsics are the hand-eye calibration, whose error is faults.hand_eye_*");
       }
     }
     return c;

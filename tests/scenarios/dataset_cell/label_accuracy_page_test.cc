@@ -1,5 +1,5 @@
 // Tests of the label accuracy page: a synthetic label_accuracy.json (the dataset runner's schema) is written
-// as HTML and read back by text search, the way report_writer_test checks report.html.
+// as HTML and read back by text search, the way furniture/report_page_test checks report.html.
 #include "scenarios/dataset_cell/label_accuracy_page.h"
 
 #include <gtest/gtest.h>

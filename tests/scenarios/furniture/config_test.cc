@@ -1,4 +1,4 @@
-// The scenario file loader (scenarios/scenario_config.h): the shipped scenarios load, and every kind
+// The scenario file loader (scenarios/furniture/config.h): the shipped scenarios load, and every kind
 // of mistake in a file is an error naming the file and the field, never a silent default.
 #include "scenarios/furniture/config.h"
 

@@ -1,6 +1,6 @@
 // Label accuracy page of a dataset scenario: how close the automatic labels (mask, 2D box, 6DoF pose, 3D box,
 // object point cloud; Wang et al. 2025, shared/references/003) come to the simulator's exact ground truth, per
-// case, per class and per image. A self-contained HTML page in the style of report.html (report_writer.h):
+// case, per class and per image. A self-contained HTML page in the style of report.html (scenarios/furniture/report_page.h):
 // inline SVG plots, no scripts, no external references.
 #pragma once
 

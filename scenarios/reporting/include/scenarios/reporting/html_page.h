@@ -1,6 +1,6 @@
-// Pieces shared by the self-contained HTML report writers: report_writer.cc (report.html),
-// label_accuracy_report.cc (label_accuracy.html) and wheelchair_report.cc (wheelchair.html). Internal to
-// testbed_report, not installed: the style sheet they have in common, the page head, badges and cells, reading
+// Pieces shared by the self-contained HTML report pages: furniture/src/report_page.cc (report.html),
+// dataset_cell/src/label_accuracy_page.cc (label_accuracy.html) and wheelchair/src/report_page.cc. Used by
+// the system packages: the style sheet they have in common, the page head, badges and cells, reading
 // the JSON the two result pages are made from, and the SVG plot frame of those two pages. Numbers, files and
 // axis ticks are in scenarios/reporting/format.h, escaping in scenarios/core/text_format.h (EscapeXml).
 #pragma once

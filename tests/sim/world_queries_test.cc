@@ -1,0 +1,133 @@
+// The World's lookups and ground-truth queries (sim/world.h) on a small inline scene: Find* return the id of the
+// named object of their own type and -1 otherwise, SitePose is the site's full pose, DeepestPenetration is 0 without
+// contacts and the (negative) overlap of two interpenetrating boxes, and the offscreen size is the scene's
+// <visual><global offwidth/offheight>.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "sim/world.h"
+#include "sim_test_support.h"
+
+namespace sim {
+namespace {
+
+// A 0.2 m box on a vertical hinge at (0, 0, 1), carrying a site and a 0.1 m ball at (0, 0.5, 1); a mocap box of the
+// same size and a mocap ball of radius 0.12 m, both clear of it until a test places them.
+constexpr char kScene[] = R"(
+<mujoco model="queries">
+  <visual>
+    <global offwidth="800" offheight="600"/>
+  </visual>
+  <worldbody>
+    <camera name="overview" pos="0 0 3"/>
+    <body name="spinner" pos="0 0 1">
+      <joint name="spin" type="hinge" axis="0 0 1"/>
+      <geom name="spinner_geom" type="box" size="0.1 0.1 0.1" mass="1"/>
+      <geom name="spinner_ball" type="sphere" size="0.1" pos="0 0.5 0" mass="1"/>
+      <site name="tip" pos="0.3 0.1 0.2" euler="0 0 30"/>
+    </body>
+    <body name="block" mocap="true" pos="1 0 1">
+      <geom name="block_geom" type="box" size="0.1 0.1 0.1"/>
+    </body>
+    <body name="ball" mocap="true" pos="1 1 1">
+      <geom name="ball_geom" type="sphere" size="0.12"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <velocity name="spin_servo" joint="spin" kv="1"/>
+  </actuator>
+</mujoco>)";
+
+class WorldQueries : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    SceneSpec spec;
+    spec.scene_file = dir_.Write("queries.xml", kScene);
+    world_.emplace(spec);
+  }
+  int Id(mjtObj type, const char* name) const { return mj_name2id(world_->model(), type, name); }
+
+  sim_test::ScratchDir dir_;
+  std::optional<World> world_;
+};
+
+TEST_F(WorldQueries, FindReturnsTheIdOfItsOwnTypeAndMinusOneWhenAbsent) {
+  const World& w = *world_;
+  ASSERT_GE(Id(mjOBJ_CAMERA, "overview"), 0);
+  EXPECT_EQ(w.FindCamera("overview"), Id(mjOBJ_CAMERA, "overview"));
+  EXPECT_EQ(w.FindSite("tip"), Id(mjOBJ_SITE, "tip"));
+  EXPECT_EQ(w.FindJoint("spin"), Id(mjOBJ_JOINT, "spin"));
+  EXPECT_EQ(w.FindActuator("spin_servo"), Id(mjOBJ_ACTUATOR, "spin_servo"));
+  EXPECT_GE(w.FindSite("tip"), 0);
+  EXPECT_GE(w.FindJoint("spin"), 0);
+  EXPECT_GE(w.FindActuator("spin_servo"), 0);
+  // Absent names, and names of objects of another type.
+  EXPECT_EQ(w.FindCamera("no_such_camera"), -1);
+  EXPECT_EQ(w.FindSite("no_such_site"), -1);
+  EXPECT_EQ(w.FindJoint("no_such_joint"), -1);
+  EXPECT_EQ(w.FindActuator("no_such_actuator"), -1);
+  EXPECT_EQ(w.FindCamera("tip"), -1);
+  EXPECT_EQ(w.FindSite("spin"), -1);
+  EXPECT_EQ(w.FindJoint("spin_servo"), -1);
+  EXPECT_EQ(w.FindActuator("spin"), -1);
+}
+
+TEST_F(WorldQueries, SitePoseIsTheSitesPositionAndOrientation) {
+  World& w = *world_;
+  const int site = w.FindSite("tip");
+  ASSERT_GE(site, 0);
+  w.data()->qpos[w.model()->jnt_qposadr[w.FindJoint("spin")]] = 0.5;
+  w.Forward();
+  const Eigen::Isometry3d X = w.SitePose(site);
+  EXPECT_EQ(X.translation(), w.SitePosition(site));
+  // The body turned 0.5 rad about z at (0, 0, 1); the site sits at (0.3, 0.1, 0.2) on it, turned 30 degrees more.
+  const Eigen::Matrix3d R_body = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d expected_p = Eigen::Vector3d(0, 0, 1) + R_body * Eigen::Vector3d(0.3, 0.1, 0.2);
+  const Eigen::Matrix3d expected_R = Eigen::AngleAxisd(0.5 + M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR((X.translation() - expected_p).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((X.linear() - expected_R).norm(), 0.0, 1e-9) << X.linear();
+}
+
+TEST_F(WorldQueries, DeepestPenetrationIsZeroWithoutContacts) {
+  World& w = *world_;
+  w.Forward();  // the block 0.8 m clear of the spinner
+  ASSERT_EQ(w.data()->ncon, 0);
+  EXPECT_EQ(w.DeepestPenetration(), 0.0);
+}
+
+Eigen::Isometry3d At(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+TEST_F(WorldQueries, DeepestPenetrationIsNegativeWhenTwoBoxesOverlap) {
+  World& w = *world_;
+  w.SetStaticPose("block", At(0.15, 0.0, 1.0));  // boxes spanning x in [-0.1, 0.1] and [0.05, 0.25]
+  w.Forward();
+  ASSERT_GT(w.data()->ncon, 0);
+  EXPECT_LT(w.DeepestPenetration(), -0.01);
+  EXPECT_GE(w.DeepestPenetration(), -0.05 - 1e-9);  // never deeper than the boxes overlap
+}
+
+TEST_F(WorldQueries, DeepestPenetrationIsTheDeepestOfAllContacts) {
+  World& w = *world_;
+  w.SetStaticPose("block", At(0.15, 0.0, 1.0));
+  // The balls' centres 0.15 m apart against radii summing to 0.22 m: 7 cm deep, deeper than the boxes.
+  w.SetStaticPose("ball", At(0.15, 0.5, 1.0));
+  w.Forward();
+  ASSERT_GT(w.data()->ncon, 1);
+  EXPECT_NEAR(w.DeepestPenetration(), -0.07, 1e-9);
+}
+
+TEST_F(WorldQueries, OffscreenSizeIsTheScenesOffscreenFramebuffer) {
+  EXPECT_EQ(world_->offscreen_width(), 800);
+  EXPECT_EQ(world_->offscreen_height(), 600);
+}
+
+}  // namespace
+}  // namespace sim
