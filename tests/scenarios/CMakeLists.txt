@@ -28,7 +28,7 @@ endforeach()
 add_executable(furniture_report_demo ${CMAKE_CURRENT_SOURCE_DIR}/furniture/report_demo.cc)
 target_link_libraries(furniture_report_demo PRIVATE testbed::furniture testbed_warnings)
 
-foreach(name config_test scoring_test report_page_test)
+foreach(name config_test scoring_test pooling_test report_page_test)
   testbed_scenario_test(wheelchair ${name} testbed::wheelchair)
 endforeach()
 
