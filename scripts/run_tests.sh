@@ -4,4 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cd "${BUILD_DIR:-build}"
-ctest --output-on-failure --timeout 1500 "$@"
+# In parallel, one test per core: the scenario tests render with OSMesa and still gain 1.5x on 2 cores.
+ctest --output-on-failure --timeout 1500 -j"$(nproc)" "$@"
