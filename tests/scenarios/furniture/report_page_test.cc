@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scenarios/furniture/report_page.h"
+#include "test_support/sample_summary.h"
 #include "test_support/scenario_output_files.h"
 
 namespace scenarios {
@@ -20,24 +21,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // ---- Fixtures.
 
-ScenarioSummary MakeSummary(const std::string& name) {
-  ScenarioSummary s;
-  s.scenario_name = name;
-  s.scenario_file = "scenarios/furniture/two_chairs_swap.yaml";
-  s.seeds = {0, 1, 2};
-  s.metrics = {{"mean_ate_x_m", 0.031}, {"yaw_err_deg", kNaN}, {"success_rate", 1.0}};
-  s.criteria = {
-      {"mean_ate_x", "mean_ate_x_m", "<=", 0.042, "reference Sec. V-B3: mean ATE x 0.042 m", 0.031, true},
-      {"yaw <&\" check", "yaw_err_deg", "<=", 5.0, "ref <b>&\"", kNaN, false},
-      {"success", "success_rate", ">=", 0.95, "", 0.5, false},
-  };
-  s.passed = false;
-  s.wall_s = 12.5;
-  s.kind = "furniture";
-  s.revision = "0123abc";
-  s.command = "testbed run 'a b.yaml' --seed 3";
-  return s;
-}
 
 // Straight line along x; estimate offset by 0.1 m in y, invalid for samples [gap_begin, gap_end).
 ObjectTrajectory MakeTrajectory(const std::string& name, std::size_t n, std::size_t gap_begin, std::size_t gap_end) {
