@@ -25,6 +25,8 @@ add_library(testbed_sim STATIC
   src/simulated_tracking_odometry.cc
   src/simulated_differential_drive.cc
   src/scene_top_view.cc
+  src/simulated_laser.cc
+  src/occupancy_map_recorder.cc
 )
 add_library(testbed::sim ALIAS testbed_sim)
 target_include_directories(testbed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -12,7 +12,8 @@ foreach(name
     simulated_tracking_odometry_test
     wheelchair_model_test
     simulated_differential_drive_test
-    world_queries_test)
+    world_queries_test
+    simulated_laser_test)
   add_executable(sim_${name} ${name}.cc)
   # The deployable libraries too: some tests check the simulator against them (e.g. the drive's kinematics).
   target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception testbed::mujoco_gtest_main
