@@ -27,6 +27,7 @@ add_library(testbed_sim STATIC
   src/scene_top_view.cc
   src/simulated_laser.cc
   src/occupancy_map_recorder.cc
+  src/simulated_swerve_drive.cc
 )
 add_library(testbed::sim ALIAS testbed_sim)
 target_include_directories(testbed_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

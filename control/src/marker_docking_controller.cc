@@ -1,0 +1,93 @@
+#include "control/marker_docking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "control/planar_controller.h"
+
+namespace control {
+
+void MarkerDockingConfig::Validate() const {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw ControllerConfigError(name, std::string(name) + " must be > 0 and finite");
+  };
+  positive(linear_gain, "linear_gain");
+  positive(angular_gain, "angular_gain");
+  positive(max_linear_mps, "max_linear_mps");
+  positive(max_angular_radps, "max_angular_radps");
+  positive(position_tolerance_m, "position_tolerance_m");
+  positive(yaw_tolerance_rad, "yaw_tolerance_rad");
+  positive(timeout_s, "timeout_s");
+  if (settle_frames < 1) throw ControllerConfigError("settle_frames", "settle_frames must be >= 1");
+  if (lost_frames < 1) throw ControllerConfigError("lost_frames", "lost_frames must be >= 1");
+}
+
+common::PlanarPose DockingError(const Eigen::Isometry3d& X_base_marker, const Eigen::Isometry3d& X_base_marker_ref) {
+  const Eigen::Isometry3d X_base_goal = X_base_marker * X_base_marker_ref.inverse();
+  const Eigen::Matrix3d& R = X_base_goal.linear();
+  return {X_base_goal.translation().x(), X_base_goal.translation().y(), std::atan2(R(1, 0), R(0, 0))};
+}
+
+MarkerDockingController::MarkerDockingController(MarkerDockingConfig config, const Eigen::Isometry3d& X_base_marker_ref)
+    : config_(config), X_base_marker_ref_(X_base_marker_ref) {
+  config_.Validate();
+}
+
+void MarkerDockingController::Reset() {
+  start_t_.reset();
+  within_ = 0;
+  last_ = Output{};
+}
+
+MarkerDockingController::Output MarkerDockingController::Update(double t,
+                                                                const std::optional<Eigen::Isometry3d>& X_camera_marker,
+                                                                const Eigen::Isometry3d& X_base_camera) {
+  if (!start_t_) start_t_ = t;
+  Output out = last_;
+  out.twist = {};
+  out.marker_seen = X_camera_marker.has_value();
+  if (out.state != State::kDocking) return last_ = out;
+  if (!X_camera_marker) {
+    // Stand still rather than drive on a stale error: the marker may be back next frame.
+    ++out.missed_frames;
+    within_ = 0;
+    if (out.missed_frames >= config_.lost_frames) out.state = State::kMarkerLost;
+  } else {
+    out.missed_frames = 0;
+    out.error = DockingError(X_base_camera * *X_camera_marker, X_base_marker_ref_);
+    const double distance = std::hypot(out.error.x, out.error.y);
+    const bool within = distance <= config_.position_tolerance_m && std::abs(out.error.yaw) <= config_.yaw_tolerance_rad;
+    within_ = within ? within_ + 1 : 0;
+    if (within_ >= config_.settle_frames) {
+      out.state = State::kDocked;
+    } else {
+      // Proportional on each axis; the linear part scaled as a vector so the base heads straight for the goal.
+      double vx = config_.linear_gain * out.error.x, vy = config_.linear_gain * out.error.y;
+      const double speed = std::hypot(vx, vy);
+      if (speed > config_.max_linear_mps) {
+        vx *= config_.max_linear_mps / speed;
+        vy *= config_.max_linear_mps / speed;
+      }
+      const double wz = std::clamp(config_.angular_gain * out.error.yaw, -config_.max_angular_radps,
+                                   config_.max_angular_radps);
+      out.twist = {vx, vy, wz};
+    }
+  }
+  if (out.state == State::kDocking && t - *start_t_ > config_.timeout_s) {
+    out.state = State::kTimeout;
+    out.twist = {};
+  }
+  return last_ = out;
+}
+
+const char* ToString(MarkerDockingController::State state) {
+  switch (state) {
+    case MarkerDockingController::State::kDocking: return "docking";
+    case MarkerDockingController::State::kDocked: return "docked";
+    case MarkerDockingController::State::kMarkerLost: return "marker_lost";
+    case MarkerDockingController::State::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+}  // namespace control
