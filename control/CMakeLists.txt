@@ -32,6 +32,7 @@ add_library(testbed_control
   src/differential_drive_kinematics.cc
   src/door_approach_controller.cc
   src/door_target_selector.cc
+  src/swerve_kinematics.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
