@@ -16,7 +16,7 @@ option(TESTBED_BUILD_BENCH "Build benchmarks" ON)
 option(TESTBED_WITH_EGL "Also build the EGL rendering backend (GPU machines)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
 
 # Warnings are strict per target, not global, so third-party headers stay quiet.
 add_library(testbed_warnings INTERFACE)

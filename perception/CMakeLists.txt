@@ -1,6 +1,8 @@
 # Deployable perception library: RGB-D frames, calibration and keypoint detections in; planar object
 # poses and tracks out, and the automatic dataset annotation (masks, boxes, refined poses, point clouds).
 # No simulator dependency: the same code must run on the robot (shared/CONVENTIONS.md).
+# OpenCV's calib3d (PnP, chessboard corners, hand-eye) and contrib aruco are PRIVATE too: no public header
+# names their types.
 # PCL and Ceres are PRIVATE and confined to one .cc each (object_point_cloud_fusion.cc,
 # three_view_refinement.cc): their headers compile slowly and must not reach users of the library.
 # PCL's io component optionally pulls in VTK, whose Debian config needs MPI for C (a language this
@@ -34,6 +36,9 @@ add_library(testbed_perception
   src/semantic_map.cc
   src/track_binding.cc
   src/box_placement.cc
+  src/aruco_marker_pose.cc
+  src/hand_eye_calibration.cc
+  src/laser_localization.cc
 )
 add_library(testbed::perception ALIAS testbed_perception)
 target_include_directories(testbed_perception
@@ -42,4 +47,4 @@ target_include_directories(testbed_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 target_compile_definitions(testbed_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(testbed_perception
   PUBLIC testbed::perception_messages Eigen3::Eigen opencv_core opencv_imgproc testbed::common
-  PRIVATE testbed_warnings ${PCL_LIBRARIES} Ceres::ceres)
+  PRIVATE testbed_warnings ${PCL_LIBRARIES} Ceres::ceres opencv_calib3d opencv_aruco)

@@ -13,10 +13,16 @@ foreach(name
     sort_tracker_test
     semantic_map_test
     track_binding_test
-    box_placement_test)
+    box_placement_test
+    aruco_marker_pose_test
+    hand_eye_calibration_test
+    laser_localization_test)
   add_executable(perception_${name} ${name}.cc)
   target_link_libraries(perception_${name} PRIVATE testbed::perception GTest::gtest_main testbed_warnings)
   gtest_discover_tests(perception_${name} TEST_PREFIX "perception.")
 endforeach()
 # The assignment solver is private to the library (perception/src); its test reaches in.
 target_include_directories(perception_hungarian_assignment_test PRIVATE ${PROJECT_SOURCE_DIR}/perception/src)
+# The synthetic images draw markers and distort with OpenCV's aruco and calib3d (synthetic_camera_images.h).
+target_link_libraries(perception_aruco_marker_pose_test PRIVATE opencv_aruco opencv_calib3d)
+target_link_libraries(perception_hand_eye_calibration_test PRIVATE opencv_calib3d)
