@@ -32,4 +32,5 @@ add_subdirectory(reporting)
 add_subdirectory(furniture)
 add_subdirectory(wheelchair)
 add_subdirectory(dataset_cell)
+add_subdirectory(mobile_manipulator)
 add_subdirectory(cli)  # last: it registers every system declared above

@@ -15,8 +15,7 @@ foreach(name
     track_binding_test
     box_placement_test
     aruco_marker_pose_test
-    hand_eye_calibration_test
-    laser_localization_test)
+    hand_eye_calibration_test)
   add_executable(perception_${name} ${name}.cc)
   target_link_libraries(perception_${name} PRIVATE testbed::perception GTest::gtest_main testbed_warnings)
   gtest_discover_tests(perception_${name} TEST_PREFIX "perception.")

@@ -1,0 +1,78 @@
+// A mobile-manipulator scenario (kind: mobile_manipulator): the AIMM of paper 002 in the workshop. This step has
+// the accurate-docking task (paper Sec. 2.1.1 "Accurate Docking", Sec. 4: the docking envelope): the robot starts at
+// an attack angle and distance from the docking station, its docking camera's frames go through the ArUco marker
+// pose (perception/aruco_marker_pose.h) into the marker docking law (control/marker_docking_controller.h) at 20 Hz,
+// the swerve kinematics turn the twist into module setpoints, and the base drives on its wheels. Plain structs with
+// defaults and a strict loader: every error names the file and the field. Schema: scenarios/README.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/marker_docking_controller.h"
+#include "control/swerve_kinematics.h"
+#include "scenarios/core/criteria.h"
+#include "scenarios/core/stated_calibration.h"
+#include "scenarios/core/yaml_fields.h"
+
+namespace scenarios {
+
+struct DockingTaskConfig {
+  std::string station_marker_site = "dock_marker";  // scene site at the marker's centre (ground truth, scoring)
+  std::string docked_pose_site = "dock_pose";       // scene site where the base stands when docked
+  int marker_id = 7;
+  std::string dictionary = "DICT_4X4_50";
+  double marker_side_m = 0.15;
+  std::string camera = "docking_cam";  // camera of the robot model
+  std::string camera_site = "docking_cam_optical";  // its optical frame (the nominal mounting, stated to perception)
+  int width = 640, height = 480;
+  double rate_hz = 20.0;  // paper: 20 Hz IDS uEye
+  control::MarkerDockingConfig controller;
+  // Scoring: a run docked when the controller reports docked and the base stands within these of the true pose.
+  double success_position_m = 0.02;
+  double success_yaw_rad = 1.0 * 3.14159265358979323846 / 180.0;
+};
+
+// The docking envelope (paper Sec. 4): starts on rays at attack angles from the station's normal, at distances of
+// the docking camera from the marker, the robot facing the marker. Seed k runs cell k of an ordering that lists
+// the coarse grid (ci_*) first, so that the first ci_seeds seeds are the coarse grid and every seed number always
+// names the same cell.
+struct EnvelopeConfig {
+  std::vector<double> attack_angles_rad;
+  std::vector<double> distances_m;
+  std::vector<double> ci_attack_angles_rad;  // subsets of the above
+  std::vector<double> ci_distances_m;
+  // Where the reference fails: beyond this angle closer than this distance (paper: > 45 deg, < 60 cm).
+  double reference_failure_angle_rad = 45.0 * 3.14159265358979323846 / 180.0;
+  double reference_failure_distance_m = 0.60;
+  int repeats = 1;  // runs per cell (different noise seeds)
+};
+
+struct EnvelopeCell {
+  double attack_angle_rad = 0.0;
+  double distance_m = 0.0;
+  int repeat = 0;
+  bool in_reference_failure_region = false;
+};
+
+struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
+  enum class Task { kDockEnvelope };
+  Task task = Task::kDockEnvelope;
+  std::string robot_model = "aimm";  // models/robots/<model>.xml
+  std::string robot = "aimm";        // its instance name in the scene
+  int seeds = 1, ci_seeds = 1;
+  double timestep_s = 0.002;  // the scene's; read back from the model
+  control::SwerveGeometry swerve;
+  DockingTaskConfig docking;
+  EnvelopeConfig envelope;
+  CalibrationErrorConfig calibration_error;  // of the docking camera (it cancels: the reference is recorded with it)
+  std::vector<CriterionConfig> criteria;
+
+  // The cell seed k (1-based) runs.
+  EnvelopeCell CellOfSeed(int seed) const;
+};
+
+// Loads and validates; throws ScenarioError naming the file and the field.
+MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string& path);
+
+}  // namespace scenarios

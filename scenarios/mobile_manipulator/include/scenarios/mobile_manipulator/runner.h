@@ -1,0 +1,64 @@
+// Runs one seed of a mobile-manipulator scenario: the scene composed once (the workshop with the AIMM), then per
+// seed the docking task from the seed's envelope cell: the reference marker pose recorded at the docked position,
+// the start placed, and the closed loop (docking camera -> ArUco pose -> docking law -> swerve kinematics -> wheel
+// servos -> physics) at the camera's rate until the law docks, loses the marker or times out. Ground truth is read
+// only to place the robot and to score.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "common/planar_pose.h"
+#include "scenarios/core/scenario_system.h"
+#include "scenarios/mobile_manipulator/config.h"
+
+namespace sim {
+class GlContext;
+}
+
+namespace scenarios {
+
+// One docking camera frame, for the frame writer.
+struct DockingFrameView {
+  double t = 0.0;
+  const cv::Mat* rgb = nullptr;
+  bool marker_found = false;
+  std::vector<cv::Point2d> corners_px;
+  std::string state;
+};
+using DockingFrameHook = std::function<void(const DockingFrameView&)>;
+
+class MobileManipulatorSeedResult : public SeedResult {
+ public:
+  EnvelopeCell cell;
+  std::string outcome;  // the docking law's final state: docked, marker_lost, timeout
+  bool success = false;
+  std::vector<double> t;
+  std::vector<common::PlanarPose> truth;  // base pose per camera frame
+  std::vector<bool> marker_seen;
+  common::PlanarPose start, final_pose, docked_pose;
+  nlohmann::json report;  // per-seed block of the report page
+};
+
+class MobileManipulatorRunner {
+ public:
+  // Composes the scene and checks what only it can tell (sites, cameras, the robot's drive). Throws ScenarioError
+  // naming the file and the field.
+  MobileManipulatorRunner(const MobileManipulatorScenarioConfig& config, sim::GlContext& gl);
+  ~MobileManipulatorRunner();
+  MobileManipulatorSeedResult RunSeed(int seed, const DockingFrameHook& hook = {});
+  // The workshop's footprint rectangles (x0, y0, x1, y1) of the scene's geoms near the station, for the report.
+  nlohmann::json SceneOutline() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  const MobileManipulatorScenarioConfig& config_;
+};
+
+}  // namespace scenarios

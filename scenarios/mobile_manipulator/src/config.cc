@@ -1,0 +1,173 @@
+#include "scenarios/mobile_manipulator/config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "control/planar_controller.h"
+#include "scenarios/core/yaml_fields.h"
+#include "scenarios/mobile_manipulator/scoring.h"
+
+namespace scenarios {
+namespace fs = std::filesystem;
+using yaml_detail::Fields;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+std::vector<double> NumberList(Fields& f, const std::string& key, double scale) {
+  const YAML::Node node = f.Node(key);
+  std::vector<double> v;
+  try {
+    if (node.IsSequence() && node.size() >= 1) {
+      for (size_t i = 0; i < node.size(); ++i) v.push_back(node[i].as<double>() * scale);
+      return v;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  f.Fail(f.Path(key), "expected a non-empty list of numbers");
+}
+
+bool Contains(const std::vector<double>& v, double x) {
+  return std::any_of(v.begin(), v.end(), [&](double y) { return std::abs(x - y) < 1e-9; });
+}
+
+void ReadController(Fields k, control::MarkerDockingConfig* d) {
+  d->linear_gain = k.Positive("linear_gain", d->linear_gain);
+  d->angular_gain = k.Positive("angular_gain", d->angular_gain);
+  d->max_linear_mps = k.Positive("max_linear_mps", d->max_linear_mps);
+  d->max_angular_radps = k.Positive("max_angular_deg_s", d->max_angular_radps / kDeg) * kDeg;
+  d->position_tolerance_m = k.Positive("position_tolerance_m", d->position_tolerance_m);
+  d->yaw_tolerance_rad = k.Positive("yaw_tolerance_deg", d->yaw_tolerance_rad / kDeg) * kDeg;
+  k.Optional("settle_frames", &d->settle_frames);
+  if (d->settle_frames < 1) k.Fail(k.Path("settle_frames"), "must be >= 1");
+  k.Optional("lost_frames", &d->lost_frames);
+  if (d->lost_frames < 1) k.Fail(k.Path("lost_frames"), "must be >= 1");
+  d->timeout_s = k.Positive("timeout_s", d->timeout_s);
+}
+
+}  // namespace
+
+EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
+  // The coarse grid first (CI), then the remaining cells, each in angle-major order; then repeats of the lot.
+  std::vector<std::pair<double, double>> cells;
+  for (double a : envelope.ci_attack_angles_rad) {
+    for (double d : envelope.ci_distances_m) cells.emplace_back(a, d);
+  }
+  for (double a : envelope.attack_angles_rad) {
+    for (double d : envelope.distances_m) {
+      if (Contains(envelope.ci_attack_angles_rad, a) && Contains(envelope.ci_distances_m, d)) continue;
+      cells.emplace_back(a, d);
+    }
+  }
+  const int n = static_cast<int>(cells.size());
+  const int k = (seed - 1) % n;
+  EnvelopeCell cell;
+  cell.attack_angle_rad = cells[k].first;
+  cell.distance_m = cells[k].second;
+  cell.repeat = (seed - 1) / n;
+  cell.in_reference_failure_region = std::abs(cell.attack_angle_rad) > envelope.reference_failure_angle_rad + 1e-9 &&
+                                     cell.distance_m < envelope.reference_failure_distance_m - 1e-9;
+  return cell;
+}
+
+MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string& path) {
+  MobileManipulatorScenarioConfig c;
+  yaml_detail::ScenarioFile file(path, "mobile_manipulator", {"task", "robot", "swerve", "docking", "envelope", "calibration"});
+  Fields& f = file.fields();
+  static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
+
+  const std::string task = f.Required<std::string>("task");
+  if (task != "dock_envelope") f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope)");
+  c.task = MobileManipulatorScenarioConfig::Task::kDockEnvelope;
+
+  if (f.Has("robot")) {
+    Fields r(path, "robot", f.Node("robot"), {"model", "instance"});
+    r.Optional("model", &c.robot_model);
+    r.Optional("instance", &c.robot);
+  }
+  const fs::path robot_file = fs::path(c.models_dir) / "robots" / (c.robot_model + ".xml");
+  if (!fs::is_regular_file(robot_file)) {
+    f.Fail("robot.model", "unknown model '" + c.robot_model + "' (no " + robot_file.string() + ")");
+  }
+  if (f.Has("swerve")) {
+    Fields s(path, "swerve", f.Node("swerve"),
+             {"max_speed_mps", "max_yaw_rate_deg_s", "max_wheel_rate_radps", "max_steer_rate_deg_s"});
+    auto& g = c.swerve;
+    g.max_speed_mps = s.Positive("max_speed_mps", g.max_speed_mps);
+    g.max_yaw_rate_radps = s.Positive("max_yaw_rate_deg_s", g.max_yaw_rate_radps / kDeg) * kDeg;
+    g.max_wheel_rate_radps = s.Positive("max_wheel_rate_radps", g.max_wheel_rate_radps);
+    g.max_steer_rate_radps = s.Positive("max_steer_rate_deg_s", g.max_steer_rate_radps / kDeg) * kDeg;
+  }
+  c.calibration_error = ReadCalibrationError(f, "calibration");
+
+  auto& d = c.docking;
+  if (f.Has("docking")) {
+    Fields k(path, "docking", f.Node("docking"),
+             {"marker_site", "docked_pose_site", "marker_id", "dictionary", "marker_side_m", "camera", "width", "height",
+              "rate_hz", "controller", "success_position_m", "success_yaw_deg"});
+    k.Optional("marker_site", &d.station_marker_site);
+    k.Optional("docked_pose_site", &d.docked_pose_site);
+    k.Optional("marker_id", &d.marker_id);
+    if (d.marker_id < 0) k.Fail("docking.marker_id", "must be >= 0");
+    k.Optional("dictionary", &d.dictionary);
+    d.marker_side_m = k.Positive("marker_side_m", d.marker_side_m);
+    k.Optional("camera", &d.camera);
+    k.Optional("width", &d.width);
+    k.Optional("height", &d.height);
+    if (d.width < 16 || d.height < 16 || d.width > 1280 || d.height > 1024) {
+      k.Fail("docking.width/height", "must be within 16..1280 x 16..1024 pixels");
+    }
+    d.rate_hz = k.Positive("rate_hz", d.rate_hz);
+    if (k.Has("controller")) ReadController(Fields(path, "docking.controller", k.Node("controller"),
+                                                   {"linear_gain", "angular_gain", "max_linear_mps", "max_angular_deg_s",
+                                                    "position_tolerance_m", "yaw_tolerance_deg", "settle_frames",
+                                                    "lost_frames", "timeout_s"}),
+                                            &d.controller);
+    d.success_position_m = k.Positive("success_position_m", d.success_position_m);
+    d.success_yaw_rad = k.Positive("success_yaw_deg", d.success_yaw_rad / kDeg) * kDeg;
+  }
+  try {
+    d.controller.Validate();
+  } catch (const control::ControllerConfigError& e) {
+    f.Fail("docking.controller." + e.field, e.what());
+  }
+
+  auto& e = c.envelope;
+  {
+    if (!f.Has("envelope")) f.Fail("envelope", "required for task dock_envelope");
+    Fields k(path, "envelope", f.Node("envelope"),
+             {"attack_angles_deg", "distances_m", "ci_attack_angles_deg", "ci_distances_m", "reference_failure_angle_deg",
+              "reference_failure_distance_m", "repeats"});
+    e.attack_angles_rad = NumberList(k, "attack_angles_deg", kDeg);
+    e.distances_m = NumberList(k, "distances_m", 1.0);
+    for (double a : e.attack_angles_rad) {
+      if (std::abs(a) > 90 * kDeg) k.Fail("envelope.attack_angles_deg", "must lie within +-90");
+    }
+    for (double x : e.distances_m) {
+      if (!(x > 0)) k.Fail("envelope.distances_m", "must be > 0");
+    }
+    e.ci_attack_angles_rad = k.Has("ci_attack_angles_deg") ? NumberList(k, "ci_attack_angles_deg", kDeg) : e.attack_angles_rad;
+    e.ci_distances_m = k.Has("ci_distances_m") ? NumberList(k, "ci_distances_m", 1.0) : e.distances_m;
+    for (double a : e.ci_attack_angles_rad) {
+      if (!Contains(e.attack_angles_rad, a)) k.Fail("envelope.ci_attack_angles_deg", "must be a subset of attack_angles_deg");
+    }
+    for (double x : e.ci_distances_m) {
+      if (!Contains(e.distances_m, x)) k.Fail("envelope.ci_distances_m", "must be a subset of distances_m");
+    }
+    e.reference_failure_angle_rad = k.Positive("reference_failure_angle_deg", e.reference_failure_angle_rad / kDeg) * kDeg;
+    e.reference_failure_distance_m = k.Positive("reference_failure_distance_m", e.reference_failure_distance_m);
+    k.Optional("repeats", &e.repeats);
+    if (e.repeats < 1) k.Fail("envelope.repeats", "must be >= 1");
+  }
+  // One seed per cell and repeat; the CI form runs the coarse grid once.
+  c.seeds = static_cast<int>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
+  c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
+  c.criteria = yaml_detail::ReadCriteria(f, "criteria");
+  CheckCriteriaMetrics(path, "criteria", c.criteria, MobileManipulatorMetrics());
+  return c;
+}
+
+}  // namespace scenarios

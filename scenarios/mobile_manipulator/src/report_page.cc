@@ -1,0 +1,168 @@
+#include "scenarios/mobile_manipulator/report_page.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "scenarios/core/text_format.h"
+#include "scenarios/reporting/format.h"
+#include "scenarios/reporting/html_page.h"
+
+namespace scenarios {
+namespace {
+
+using report_html::Num;
+using report_html::Px;
+
+std::string Fixed(double v, int decimals) { return std::isfinite(v) ? FormatFixed(v, decimals) : "n/a"; }
+
+// The envelope: one cell per (attack angle, distance), green docked / red failed, with the final error or the reason.
+std::string EnvelopeSvg(const nlohmann::json& j) {
+  std::set<double> angles, distances;
+  std::map<std::pair<double, double>, std::vector<const nlohmann::json*>> runs;
+  for (const auto& s : j.at("seeds")) {
+    if (!s.value("completed", false)) continue;
+    const double a = Num(s, "attack_angle_deg"), d = Num(s, "distance_m");
+    angles.insert(a);
+    distances.insert(d);
+    runs[{a, d}].push_back(&s);
+  }
+  if (angles.empty()) return "<p>no completed runs</p>";
+  const double cw = 64, ch = 40, left = 70, top = 30;
+  const double w = left + cw * angles.size() + 20, h = top + ch * distances.size() + 50;
+  std::ostringstream o;
+  o << "<svg width=\"" << Px(w) << "\" height=\"" << Px(h) << "\" role=\"img\" aria-label=\"docking envelope\">";
+  const double fail_angle = Num(j, "reference_failure_angle_deg"), fail_dist = Num(j, "reference_failure_distance_m");
+  int col = 0;
+  for (double a : angles) {
+    int row = 0;
+    for (auto it = distances.rbegin(); it != distances.rend(); ++it, ++row) {
+      const double d = *it;
+      const double x = left + col * cw, y = top + row * ch;
+      const auto found = runs.find({a, d});
+      std::string fill = "#eee", label = "";
+      if (found != runs.end()) {
+        int ok = 0;
+        double err = 0;
+        std::string reason;
+        for (const auto* s : found->second) {
+          if (s->value("success", false)) {
+            ++ok;
+            err = std::max(err, Num(*s, "position_error_mm"));
+          } else {
+            reason = s->value("outcome", std::string("failed"));
+          }
+        }
+        const bool all = ok == static_cast<int>(found->second.size());
+        fill = all ? "#b7e1c1" : (ok > 0 ? "#ffe08a" : "#f4b4b4");
+        label = all ? Fixed(err, 1) + " mm" : (reason == "marker_lost" ? "lost" : reason);
+      }
+      const bool region = std::abs(a) > fail_angle + 1e-9 && d < fail_dist - 1e-9;
+      o << "<rect x=\"" << Px(x) << "\" y=\"" << Px(y) << "\" width=\"" << Px(cw - 2) << "\" height=\"" << Px(ch - 2)
+        << "\" fill=\"" << fill << "\"" << (region ? " stroke=\"#333\" stroke-width=\"2\" stroke-dasharray=\"4 2\"" : "")
+        << "><title>" << FormatFixed(a, 0) << " deg, " << FormatFixed(d, 2) << " m: " << EscapeXml(label)
+        << "</title></rect>";
+      o << "<text x=\"" << Px(x + cw / 2 - 1) << "\" y=\"" << Px(y + ch / 2 + 4) << "\" font-size=\"10\" text-anchor=\"middle\">"
+        << EscapeXml(label) << "</text>";
+      if (col == 0) {
+        o << "<text x=\"" << Px(left - 6) << "\" y=\"" << Px(y + ch / 2 + 4) << "\" font-size=\"11\" text-anchor=\"end\">"
+          << FormatFixed(d, 2) << " m</text>";
+      }
+    }
+    o << "<text x=\"" << Px(left + col * cw + cw / 2 - 1) << "\" y=\"" << Px(top + ch * distances.size() + 14)
+      << "\" font-size=\"11\" text-anchor=\"middle\">" << FormatFixed(a, 0) << "&#176;</text>";
+    ++col;
+  }
+  o << "<text x=\"" << Px(left + cw * angles.size() / 2) << "\" y=\"" << Px(top + ch * distances.size() + 34)
+    << "\" font-size=\"12\" text-anchor=\"middle\">attack angle from the station's normal</text>";
+  o << "<text x=\"" << Px(left) << "\" y=\"16\" font-size=\"12\">distance of the docking camera from the marker "
+       "(dashed: where the reference fails)</text>";
+  o << "</svg>";
+  return o.str();
+}
+
+// Docking paths in the world, around the station: start (circle), path, end (cross); red when the run failed.
+std::string PathsSvg(const nlohmann::json& j) {
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  auto grow = [&](double x, double y) {
+    x0 = std::min(x0, x);
+    y0 = std::min(y0, y);
+    x1 = std::max(x1, x);
+    y1 = std::max(y1, y);
+  };
+  const auto& marker = j.at("station").at("marker");
+  grow(marker[0], marker[1]);
+  for (const auto& s : j.at("seeds")) {
+    if (!s.contains("path")) continue;
+    for (const auto& p : s["path"]) grow(p[0], p[1]);
+  }
+  const double pad = 0.3, size = 520;
+  const double span = std::max(x1 - x0, y1 - y0) + 2 * pad;
+  auto X = [&](double x) { return (x - x0 + pad) / span * size; };
+  auto Y = [&](double y) { return size - (y - y0 + pad) / span * size; };
+  std::ostringstream o;
+  o << "<svg width=\"" << size << "\" height=\"" << size << "\" role=\"img\" aria-label=\"docking paths\">"
+    << "<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\" stroke=\"#ccc\"/>";
+  for (const auto& s : j.at("seeds")) {
+    if (!s.contains("path") || s["path"].empty()) continue;
+    const std::string colour = s.value("success", false) ? "#1f77b4" : "#c62828";
+    o << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.2\" points=\"";
+    for (const auto& p : s["path"]) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
+    o << "\"/>";
+    const auto& st = s["path"].front();
+    o << "<circle cx=\"" << Px(X(st[0])) << "\" cy=\"" << Px(Y(st[1])) << "\" r=\"2.5\" fill=\"" << colour << "\"/>";
+  }
+  const auto& docked = j.at("station").at("docked");
+  o << "<circle cx=\"" << Px(X(docked[0])) << "\" cy=\"" << Px(Y(docked[1])) << "\" r=\"5\" fill=\"none\" stroke=\"#1a7f37\" "
+       "stroke-width=\"2\"><title>docked pose</title></circle>";
+  o << "<rect x=\"" << Px(X(marker[0]) - 4) << "\" y=\"" << Px(Y(marker[1]) - 4)
+    << "\" width=\"8\" height=\"8\" fill=\"#000\"><title>marker</title></rect>";
+  o << "<text x=\"8\" y=\"16\" font-size=\"11\">1 m = " << Px(size / span) << " px; blue docked, red failed</text></svg>";
+  return o.str();
+}
+
+}  // namespace
+
+std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
+  const std::string name = report_html::RequiredString(j, "scenario", "", "aimm JSON");
+  report_html::RequiredArray(j, "seeds", "", "aimm JSON");
+  const std::optional<bool> passed = report_html::Bool(j, "passed");
+  std::ostringstream o;
+  o << report_html::PageStart(EscapeXml(name) + " - testbed report", report_html::CssResultPage());
+  o << "<header><h1>" << EscapeXml(name) << " " << report_html::VerdictBadge(passed) << "</h1><p class=\"desc\">"
+    << EscapeXml(report_html::Str(j, "description")) << "</p></header>";
+  o << "<section><h2>Criteria</h2><table><tr><th>criterion</th><th>value</th><th>verdict</th><th>reference</th></tr>";
+  for (const auto& c : report_html::Criteria(j)) {
+    o << "<tr><td>" << EscapeXml(c.name) << "</td><td class=\"num\">" << report_format::FormatForTable(c.value)
+      << "</td>" << report_html::YesNoCell(c.passed, "pass", "FAIL") << "<td>" << EscapeXml(c.reference) << "</td></tr>";
+  }
+  o << "</table></section>";
+  o << "<section><h2>Docking envelope</h2><p>Each cell is one start: the docking camera at the distance from the "
+       "marker, on the ray at the attack angle from the station's normal, the robot facing the marker. The reference "
+       "(paper 002, Sec. 4) docks from almost any distance and fails only beyond 45&#176; closer than 60 cm, where the "
+       "marker leaves the camera's view. "
+    << EscapeXml(report_html::Str(j, "envelope_summary")) << "</p>" << EnvelopeSvg(j) << "</section>";
+  o << "<section><h2>Docking paths</h2>" << PathsSvg(j) << "</section>";
+  o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>attack (deg)</th><th>distance (m)</th>"
+       "<th>outcome</th><th>docked</th><th>position error (mm)</th><th>yaw error (deg)</th><th>time (s)</th></tr>";
+  for (const auto& s : j.at("seeds")) {
+    const bool completed = s.value("completed", false);
+    o << "<tr" << (completed && s.value("success", false) ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0)
+      << "</td><td class=\"num\">" << Fixed(Num(s, "attack_angle_deg"), 0) << "</td><td class=\"num\">"
+      << Fixed(Num(s, "distance_m"), 2) << "</td><td>"
+      << EscapeXml(completed ? s.value("outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
+      << "</td>" << report_html::YesNoCell(completed ? std::optional<bool>(s.value("success", false)) : std::nullopt)
+      << "<td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1) << "</td><td class=\"num\">"
+      << Fixed(Num(s, "yaw_error_deg"), 2) << "</td><td class=\"num\">" << Fixed(Num(s, "time_s"), 1) << "</td></tr>";
+  }
+  o << "</table></div></section>" << report_html::kPageEnd;
+  return o.str();
+}
+
+void WriteMobileManipulatorReportHtml(const std::string& path, const nlohmann::json& j) {
+  WriteFileAtomically(path, MobileManipulatorReportHtml(j));
+}
+
+}  // namespace scenarios

@@ -1,0 +1,73 @@
+#include "scenarios/mobile_manipulator/scoring.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scenarios/mobile_manipulator/runner.h"
+
+namespace scenarios {
+
+const MetricCatalogue& MobileManipulatorMetrics() {
+  static const MetricCatalogue k = [] {
+    MetricCatalogue c;
+    const Pooling P = Pooling::kPooled;
+    c.Add({"dock_success", "1", Pooling::kRate,
+           "docked: the law reported docked and the base stands within the success tolerance of the true docked pose"});
+    c.Add({"docked_reported", "1", Pooling::kRate, "the docking law reported docked"});
+    c.Add({"marker_lost", "1", Pooling::kRate, "the marker left the docking camera's view for lost_frames frames"});
+    c.Add({"dock_timeout", "1", Pooling::kRate, "the law ran out of time"});
+    c.Add({"dock_position_error_m", "m", Pooling::kMean, "distance of the base from the true docked pose at the end"});
+    c.Add({"dock_longitudinal_error_m", "m", Pooling::kMean, "signed error along the docked pose's x (into the station)"});
+    c.Add({"dock_lateral_error_m", "m", Pooling::kMean, "signed error across the docked pose's x"});
+    c.Add({"dock_yaw_error_deg", "deg", Pooling::kMean, "|heading error| against the true docked pose at the end"});
+    c.Add({"dock_time_s", "s", Pooling::kMean, "time from the start to the law's end state"});
+    c.Add({"dock_path_length_m", "m", Pooling::kMean, "path length of the base during docking"});
+    c.Add({"attack_angle_deg", "deg", Pooling::kMean, "the seed's attack angle from the station's normal"});
+    c.Add({"start_distance_m", "m", Pooling::kMean, "the seed's distance of the docking camera from the marker"});
+    c.Add({"in_reference_failure_region", "1", Pooling::kMean,
+           "the seed's cell lies where the reference fails (beyond the angle, closer than the distance)"});
+    c.Add({"failure_outside_reference_region", "count", Pooling::kSum,
+           "runs that did not dock although their cell lies outside the reference's failure region"});
+    c.Add({"marker_position_error_mean_mm", "mm", Pooling::kMean,
+           "mean error of the estimated marker position in the camera frame over the frames it was found"});
+    c.Add({"marker_seen_share", "1", Pooling::kMean, "share of docking frames in which the marker was found"});
+    c.Add({"reference_pose_offset_m", "m", Pooling::kMax,
+           "how far from the docked pose site the robot settled when the reference was recorded"});
+    c.Add({"dock_success_rate_outside_reference_region", "1", P,
+           "docked runs / runs whose cell lies outside the reference's failure region"});
+    c.Add({"dock_success_rate_in_reference_region", "1", P, "docked runs / runs inside the reference's failure region"});
+    c.Add({"dock_position_error_max_m", "m", P, "largest final position error of the docked runs"});
+    c.Add({"dock_yaw_error_max_deg", "deg", P, "largest final heading error of the docked runs"});
+    c.Add({"dock_position_error_docked_mean_m", "m", P, "mean final position error of the docked runs"});
+    return c;
+  }();
+  return k;
+}
+
+std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<const MobileManipulatorSeedResult*>& seeds) {
+  int outside = 0, outside_ok = 0, inside = 0, inside_ok = 0, ok = 0;
+  double pos_max = NAN, yaw_max = NAN, pos_sum = 0.0;
+  for (const auto* s : seeds) {
+    const auto& m = s->record.metrics;
+    const bool success = m.at("dock_success") > 0.5;
+    if (s->cell.in_reference_failure_region) {
+      ++inside;
+      inside_ok += success;
+    } else {
+      ++outside;
+      outside_ok += success;
+    }
+    if (!success) continue;
+    ++ok;
+    pos_sum += m.at("dock_position_error_m");
+    pos_max = std::isnan(pos_max) ? m.at("dock_position_error_m") : std::max(pos_max, m.at("dock_position_error_m"));
+    yaw_max = std::isnan(yaw_max) ? m.at("dock_yaw_error_deg") : std::max(yaw_max, m.at("dock_yaw_error_deg"));
+  }
+  return {{"dock_success_rate_outside_reference_region", outside ? static_cast<double>(outside_ok) / outside : NAN},
+          {"dock_success_rate_in_reference_region", inside ? static_cast<double>(inside_ok) / inside : NAN},
+          {"dock_position_error_max_m", pos_max},
+          {"dock_yaw_error_max_deg", yaw_max},
+          {"dock_position_error_docked_mean_m", ok ? pos_sum / ok : NAN}};
+}
+
+}  // namespace scenarios

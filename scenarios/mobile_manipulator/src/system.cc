@@ -1,0 +1,153 @@
+#include "scenarios/mobile_manipulator/system.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "scenarios/mobile_manipulator/config.h"
+#include "scenarios/mobile_manipulator/report_page.h"
+#include "scenarios/mobile_manipulator/runner.h"
+#include "scenarios/mobile_manipulator/scoring.h"
+#include "scenarios/reporting/format.h"
+#include "scenarios/reporting/tum.h"
+
+namespace scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Saves every k-th docking camera frame with the detected marker outlined and the law's state.
+DockingFrameHook FrameWriter(const fs::path& dir, int every) {
+  return [dir, every, n = 0](const DockingFrameView& f) mutable {
+    if (n++ % every != 0) return;
+    cv::Mat bgr;
+    cv::cvtColor(*f.rgb, bgr, cv::COLOR_RGB2BGR);
+    if (f.marker_found && f.corners_px.size() == 4) {
+      for (int i = 0; i < 4; ++i) {
+        cv::line(bgr, f.corners_px[i], f.corners_px[(i + 1) % 4], cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
+      }
+    }
+    cv::putText(bgr, f.state + (f.marker_found ? "" : " (marker not found)"), cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX,
+                0.55, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06.2f.png", f.t);
+    cv::imwrite((dir / name).string(), bgr);
+  };
+}
+
+class MobileManipulatorScenario : public Scenario {
+ public:
+  explicit MobileManipulatorScenario(MobileManipulatorScenarioConfig config)
+      : config_(std::move(config)),
+        info_{"mobile_manipulator", config_.file, config_.name, config_.description, config_.seeds, config_.ci_seeds,
+              config_.seeds, "run", config_.criteria} {}
+
+  const ScenarioInfo& info() const override { return info_; }
+  const MetricCatalogue& metrics() const override { return MobileManipulatorMetrics(); }
+
+  void Prepare(const RunContext& context) override {
+    runner_ = std::make_unique<MobileManipulatorRunner>(config_, *context.gl);
+  }
+
+  std::unique_ptr<SeedResult> RunSeed(const SeedContext& seed) override {
+    DockingFrameHook hook;
+    if (seed.save_frames_every > 0) hook = FrameWriter(seed.staging / "frames", seed.save_frames_every);
+    auto r = std::make_unique<MobileManipulatorSeedResult>(runner_->RunSeed(seed.seed, hook));
+    fs::create_directories(seed.staging / "trajectories");
+    WriteTumTrajectory((seed.staging / "trajectories" / ("seed" + std::to_string(seed.seed) + "_truth.tum")).string(),
+                       r->t, r->truth);
+    return r;
+  }
+
+  std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
+    return PoolMobileManipulatorMetrics(Ours(completed));
+  }
+
+  std::string SeedHeadline(const SeedResult& result) const override {
+    const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(&result);
+    if (!r) return "";
+    const auto& m = r->record.metrics;
+    return fmt::format("attack {:+.0f} deg at {:.2f} m: {} ({}), error {:.1f} mm {:.2f} deg in {:.1f} s",
+                       m.at("attack_angle_deg"), m.at("start_distance_m"), r->success ? "docked" : "FAILED",
+                       r->outcome, 1000 * m.at("dock_position_error_m"), m.at("dock_yaw_error_deg"), m.at("dock_time_s"));
+  }
+
+  void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
+                   const OutputDir& out) const override {
+    using report_format::NumberOrNull;
+    nlohmann::json j;
+    j["scenario"] = config_.name;
+    j["scenario_file"] = config_.file;
+    j["description"] = config_.description;
+    j["passed"] = summary.passed;
+    j["wall_s"] = summary.wall_s;
+    j["criteria"] = nlohmann::json::array();
+    for (const auto& k : summary.criteria) {
+      j["criteria"].push_back({{"name", k.name}, {"metric", k.metric}, {"op", k.op}, {"threshold", k.threshold},
+                               {"value", NumberOrNull(k.value)}, {"passed", k.passed}, {"reference", k.reference}});
+    }
+    j["metrics"] = report_format::MetricsToJson(summary.metrics);
+    j["reference_failure_angle_deg"] = config_.envelope.reference_failure_angle_rad * 180.0 / M_PI;
+    j["reference_failure_distance_m"] = config_.envelope.reference_failure_distance_m;
+    j["station"] = runner_ ? runner_->SceneOutline() : nlohmann::json{{"marker", {0, 0}}, {"docked", {0, 0, 0}}};
+    j["seeds"] = nlohmann::json::array();
+    int failed_in = 0, failed_out = 0;
+    std::vector<std::string> where;
+    for (const SeedResult* s : seeds) {
+      if (const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(s)) {
+        j["seeds"].push_back(r->report);
+        if (!r->success) {
+          (r->cell.in_reference_failure_region ? failed_in : failed_out) += 1;
+          where.push_back(fmt::format("{:+.0f} deg at {:.2f} m ({})", r->cell.attack_angle_rad * 180.0 / M_PI,
+                                      r->cell.distance_m, r->outcome));
+        }
+      } else {
+        j["seeds"].push_back({{"seed", s->record.seed}, {"completed", false}, {"failure_reason", s->record.failure_reason}});
+      }
+    }
+    std::string text = fmt::format("Here {} of {} runs failed to dock: {} inside the reference's failure region, {} outside it.",
+                                   failed_in + failed_out, seeds.size(), failed_in, failed_out);
+    if (!where.empty()) {
+      text += " Failed starts:";
+      for (size_t i = 0; i < where.size(); ++i) text += (i ? ", " : " ") + where[i];
+      text += ".";
+    }
+    j["envelope_summary"] = text;
+    out.WriteFile("aimm.json", j.dump(1));
+    WriteMobileManipulatorReportHtml(out.Path("report.html").string(), j);
+  }
+
+ private:
+  static std::vector<const MobileManipulatorSeedResult*> Ours(const std::vector<const SeedResult*>& seeds) {
+    std::vector<const MobileManipulatorSeedResult*> out;
+    for (const SeedResult* s : seeds) {
+      if (const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(s)) out.push_back(r);
+    }
+    return out;
+  }
+
+  MobileManipulatorScenarioConfig config_;
+  ScenarioInfo info_;
+  std::unique_ptr<MobileManipulatorRunner> runner_;
+};
+
+std::unique_ptr<Scenario> Load(const std::string& file) {
+  return std::make_unique<MobileManipulatorScenario>(LoadMobileManipulatorScenario(file));
+}
+
+}  // namespace
+
+std::unique_ptr<ScenarioSystem> MakeMobileManipulatorSystem() {
+  return std::make_unique<BasicScenarioSystem>(
+      "mobile_manipulator",
+      "industrial mobile manipulator (paper 002): ArUco docking envelope of a swerve base in a workshop",
+      Load, MobileManipulatorMetrics);
+}
+
+}  // namespace scenarios
