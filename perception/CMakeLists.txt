@@ -1,5 +1,7 @@
 # Deployable perception library: RGB-D frames, calibration and keypoint detections in; planar object
-# poses and tracks out, and the automatic dataset annotation (masks, boxes, refined poses, point clouds).
+# poses and tracks out, and the automatic dataset annotation (masks, boxes, refined poses, point clouds);
+# for the mobile manipulator the docking marker's pose, the wrist camera's hand-eye calibration and laser
+# localisation on the recorded map.
 # No simulator dependency: the same code must run on the robot (shared/CONVENTIONS.md).
 # OpenCV's calib3d (PnP, chessboard corners, hand-eye) and contrib aruco are PRIVATE too: no public header
 # names their types.
