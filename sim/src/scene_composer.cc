@@ -3,6 +3,8 @@
 #include <tinyxml2.h>
 
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <set>
 
 namespace sim {
@@ -12,11 +14,55 @@ using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 using tinyxml2::XMLNode;
 
+// The composed document is compiled from memory (world.cc CompileMjcf), where a relative asset path
+// would mean nothing; MuJoCo reads absolute paths from the filesystem. So every asset file is made
+// absolute here, relative to the MJCF file that names it (and that file's <compiler> asset folders,
+// as MuJoCo would), and checked, so that a typo names its file and element rather than failing in
+// MuJoCo's compiler with the composed scene's label.
+void ResolveAssetFiles(XMLElement* e, const std::string& mjcf_file, const std::filesystem::path& mesh_dir,
+                       const std::filesystem::path& texture_dir) {
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const char* tag = c->Name();
+    const bool texture = std::strcmp(tag, "texture") == 0;
+    if (texture || std::strcmp(tag, "mesh") == 0 || std::strcmp(tag, "hfield") == 0 || std::strcmp(tag, "skin") == 0) {
+      const std::filesystem::path& dir = texture ? texture_dir : mesh_dir;
+      // A cube or skybox texture may name one file per face.
+      for (const char* attr : {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"}) {
+        const char* v = c->Attribute(attr);
+        if (!v) continue;
+        std::filesystem::path p(v);
+        if (p.is_relative()) p = dir / p;
+        p = p.lexically_normal();
+        if (!std::filesystem::is_regular_file(p)) {
+          const char* name = c->Attribute("name");
+          const std::string element = std::string(tag) + (name ? " '" + std::string(name) + "'" : " (unnamed)");
+          throw SceneError(mjcf_file, element, std::string(attr) + " not found: " + p.string());
+        }
+        c->SetAttribute(attr, p.string().c_str());
+      }
+    }
+    ResolveAssetFiles(c, mjcf_file, mesh_dir, texture_dir);
+  }
+}
+
 void LoadMjcf(const std::string& file, XMLDocument* doc) {
   if (doc->LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS) {
     throw SceneError(file, "file", std::string("cannot read as XML (") + doc->ErrorStr() + ")");
   }
-  if (!doc->FirstChildElement("mujoco")) throw SceneError(file, "<mujoco>", "root element missing");
+  XMLElement* root = doc->FirstChildElement("mujoco");
+  if (!root) throw SceneError(file, "<mujoco>", "root element missing");
+  const std::filesystem::path file_dir = std::filesystem::absolute(file).parent_path();
+  std::filesystem::path mesh_dir = file_dir, texture_dir = file_dir;
+  // The asset folders are the file's own: once the paths are absolute they must not apply again to
+  // the composed document, nor to another file's assets.
+  for (XMLElement* compiler = root->FirstChildElement("compiler"); compiler;
+       compiler = compiler->NextSiblingElement("compiler")) {
+    if (const char* d = compiler->Attribute("assetdir")) mesh_dir = texture_dir = file_dir / d;
+    if (const char* d = compiler->Attribute("meshdir")) mesh_dir = file_dir / d;
+    if (const char* d = compiler->Attribute("texturedir")) texture_dir = file_dir / d;
+    for (const char* attr : {"assetdir", "meshdir", "texturedir"}) compiler->DeleteAttribute(attr);
+  }
+  ResolveAssetFiles(root, file, mesh_dir, texture_dir);
 }
 
 // Prefixes every name inside an instance so two chairs can share one model file. Only `name`

@@ -20,3 +20,5 @@ foreach(name
   target_compile_definitions(sim_${name} PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(sim_${name} TEST_PREFIX "sim.")
 endforeach()
+# The asset-file tests write small PNGs.
+target_link_libraries(sim_scene_composer_test PRIVATE opencv_imgcodecs)

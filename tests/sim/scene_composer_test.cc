@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -217,6 +220,126 @@ TEST(SceneComposer, CustomModelFromTempFileComposes) {
   World world(spec);
   ASSERT_EQ(world.KeypointSites("crate_a").size(), 1u);
   EXPECT_EQ(world.model()->nu, 0);  // no robot, no actuators
+}
+
+// Asset files: the composed scene is compiled from memory, so the composer makes every `file` absolute,
+// relative to the MJCF file that names it.
+
+// A 16 x 8 PNG in `dir`/`relative` (folders created), returned as its absolute path.
+std::string WritePng(const ScratchDir& dir, const std::string& relative) {
+  const std::filesystem::path p = std::filesystem::absolute(dir.Path(relative));
+  std::filesystem::create_directories(p.parent_path());
+  cv::Mat img(8, 16, CV_8UC3, cv::Scalar(40, 120, 200));
+  EXPECT_TRUE(cv::imwrite(p.string(), img));
+  return p.lexically_normal().string();
+}
+
+std::string SceneWithTexture(const std::string& file, const std::string& compiler = "") {
+  return R"(<mujoco model="textured_room">)" + compiler + R"(
+  <asset>
+    <texture name="room_tex" type="2d" file=")" + file + R"("/>
+    <material name="room_mat" texture="room_tex"/>
+  </asset>
+  <worldbody>
+    <geom name="floor" type="plane" size="2 2 0.1" material="room_mat" contype="1" conaffinity="1"/>
+  </worldbody>
+</mujoco>)";
+}
+
+std::string ModelWithTexture(const std::string& file) {
+  return R"(<mujoco model="poster">
+  <asset>
+    <texture name="poster_print" type="2d" file=")" + file + R"("/>
+    <material name="poster_paper" texture="poster_print"/>
+  </asset>
+  <worldbody>
+    <body name="poster" pos="0 0 0">
+      <geom name="board" type="box" size="0.3 0.01 0.4" pos="0 0 0.403" material="poster_paper" contype="2" conaffinity="2" mass="1"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+}
+
+// The compiled size of a named texture: proof that MuJoCo read the file.
+std::pair<int, int> TextureSize(const World& w, const char* name) {
+  const int t = mj_name2id(w.model(), mjOBJ_TEXTURE, name);
+  if (t < 0) return {-1, -1};
+  return {w.model()->tex_width[t], w.model()->tex_height[t]};
+}
+
+TEST(SceneComposerAssets, SceneTextureRelativeToTheSceneFileLoads) {
+  ScratchDir dir;
+  const std::string png = WritePng(dir, "textures/room.png");
+  SceneSpec spec;
+  spec.scene_file = dir.Write("room.xml", SceneWithTexture("textures/room.png"));
+  const std::string xml = ComposeScene(spec);
+  EXPECT_NE(xml.find("file=\"" + png + "\""), std::string::npos) << xml;
+  World w(spec);
+  EXPECT_EQ(TextureSize(w, "room_tex"), std::make_pair(16, 8));
+}
+
+TEST(SceneComposerAssets, ModelTextureIsResolvedFromTheModelsFolderNotTheScenes) {
+  ScratchDir dir;
+  // The model lives in a folder of its own; its texture path is relative to that folder.
+  const std::string png = WritePng(dir, "models/textures/print.png");
+  std::filesystem::create_directories(dir.Path("models/posters"));
+  SceneSpec spec;
+  spec.scene_file = LivingRoom();
+  spec.static_objects.push_back({"poster_a", dir.Write("models/posters/poster.xml", ModelWithTexture("../textures/print.png"))});
+  spec.static_objects.push_back({"poster_b", dir.Path("models/posters/poster.xml")});
+  const std::string xml = ComposeScene(spec);
+  EXPECT_NE(xml.find("file=\"" + png + "\""), std::string::npos) << xml;
+  World w(spec);
+  EXPECT_EQ(TextureSize(w, "poster_print"), std::make_pair(16, 8));
+}
+
+TEST(SceneComposerAssets, AbsolutePathsAreLeftAlone) {
+  ScratchDir dir;
+  const std::string png = WritePng(dir, "elsewhere/room.png");
+  SceneSpec spec;
+  spec.scene_file = dir.Write("room.xml", SceneWithTexture(png));
+  EXPECT_NE(ComposeScene(spec).find("file=\"" + png + "\""), std::string::npos);
+  World w(spec);
+  EXPECT_EQ(TextureSize(w, "room_tex"), std::make_pair(16, 8));
+}
+
+TEST(SceneComposerAssets, CompilerTexturedirOfTheSceneIsHonouredOnce) {
+  ScratchDir dir;
+  const std::string png = WritePng(dir, "art/room.png");
+  SceneSpec spec;
+  spec.scene_file = dir.Write("room.xml", SceneWithTexture("room.png", "\n  <compiler texturedir=\"art\"/>"));
+  const std::string xml = ComposeScene(spec);
+  EXPECT_NE(xml.find("file=\"" + png + "\""), std::string::npos) << xml;
+  EXPECT_EQ(xml.find("texturedir"), std::string::npos) << "the folder must not apply a second time";
+  World w(spec);
+  EXPECT_EQ(TextureSize(w, "room_tex"), std::make_pair(16, 8));
+}
+
+TEST(SceneComposerAssets, MissingModelTextureNamesTheModelFileTheElementAndThePath) {
+  ScratchDir dir;
+  SceneSpec spec;
+  spec.scene_file = LivingRoom();
+  const std::string model = dir.Write("poster.xml", ModelWithTexture("prints/missing.png"));
+  spec.static_objects.push_back({"poster_a", model});
+  const SceneError e = CatchSceneError([&] { ComposeScene(spec); });
+  EXPECT_EQ(e.file(), model);
+  EXPECT_EQ(e.field(), "texture 'poster_print'");
+  const std::string expected_path =
+      (std::filesystem::absolute(dir.Path("prints/missing.png"))).lexically_normal().string();
+  EXPECT_NE(std::string(e.what()).find("file not found: " + expected_path), std::string::npos) << e.what();
+}
+
+TEST(SceneComposerAssets, MissingSceneMeshNamesTheSceneFileAndTheMesh) {
+  ScratchDir dir;
+  SceneSpec spec;
+  spec.scene_file = dir.Write("room.xml", R"(<mujoco model="room">
+  <asset><mesh name="room_statue" file="statue.stl"/></asset>
+  <worldbody><geom name="floor" type="plane" size="2 2 0.1"/></worldbody>
+</mujoco>)");
+  const SceneError e = CatchSceneError([&] { ComposeScene(spec); });
+  EXPECT_EQ(e.file(), spec.scene_file);
+  EXPECT_EQ(e.field(), "mesh 'room_statue'");
+  EXPECT_NE(std::string(e.what()).find("file not found: "), std::string::npos) << e.what();
 }
 
 class WorldPoses : public ::testing::Test {

@@ -57,8 +57,10 @@ struct SceneSpec {
   std::vector<ArticulatedSpec> articulated;
 };
 
-// Returns the composed MJCF text. Throws SceneError when a file is missing, is not MJCF, or breaks
-// the model contract (exactly one top-level body named as the model).
+// Returns the composed MJCF text. Asset files (`file` of <texture>, <mesh>, <hfield>, <skin>) become absolute
+// paths, resolved relative to the MJCF file that names them (and its <compiler> texturedir/meshdir/assetdir).
+// Throws SceneError when a file is missing (an asset file: naming the MJCF file and the element), is not MJCF,
+// or breaks the model contract (exactly one top-level body named as the model).
 std::string ComposeScene(const SceneSpec& spec);
 
 }  // namespace sim
