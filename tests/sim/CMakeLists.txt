@@ -12,7 +12,8 @@ foreach(name
     simulated_tracking_odometry_test
     wheelchair_model_test
     simulated_differential_drive_test
-    world_queries_test)
+    world_queries_test
+    workshop_scene_test)
   add_executable(sim_${name} ${name}.cc)
   # The deployable libraries too: some tests check the simulator against them (e.g. the drive's kinematics).
   target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception testbed::mujoco_gtest_main
@@ -22,3 +23,8 @@ foreach(name
 endforeach()
 # The asset-file tests write small PNGs.
 target_link_libraries(sim_scene_composer_test PRIVATE opencv_imgcodecs)
+# The workshop's marker and chessboard are read back with OpenCV's detectors (aruco, calib3d).
+target_link_libraries(sim_workshop_scene_test PRIVATE opencv_aruco opencv_calib3d opencv_imgcodecs)
+# Writes the workshop's textures (the committed PNGs in models/textures/ are its output; workshop_scene_test checks).
+add_executable(sim_make_workshop_textures make_workshop_textures.cc)
+target_link_libraries(sim_make_workshop_textures PRIVATE opencv_aruco opencv_imgcodecs testbed_warnings)
