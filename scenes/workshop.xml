@@ -280,8 +280,8 @@
       <geom name="led" type="box" size="0.005 0.05 0.01" pos="0.155 0 0.72" material="workshop_dock_led" contype="0" conaffinity="0"/>
       <!-- marker frame: x to the marker's right seen from the room (+y), y up, z out of the face (+x) -->
       <site name="dock_marker" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" size="0.01" rgba="1 0 0 0" group="4"/>
-      <!-- docked base: front face 0.05 m from the station face (x = -9.70) plus the AIMM's half length 0.60 m -->
-      <site name="dock_pose" pos="0.8 0 0" xyaxes="-1 0 0 0 -1 0" size="0.01" rgba="1 0 0 0" group="4"/>
+      <!-- docked base: the AIMM's docking camera (0.631 m ahead of its base origin) 0.40 m from the marker -->
+      <site name="dock_pose" pos="1.182 0 0" xyaxes="-1 0 0 0 -1 0" size="0.01" rgba="1 0 0 0" group="4"/>
     </body>
 
     <!-- workstation table for the parts, on the docked robot's front-right (+y): 1.2 (x) x 0.8 (y) m, top at 0.80 m, its

@@ -206,12 +206,14 @@ TEST(WorkshopScene, DockSitesFollowTheContract) {
   EXPECT_LT((X_marker.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-9);
   EXPECT_LT((X_marker.linear().col(1) - Eigen::Vector3d::UnitZ()).norm(), 1e-9);
   EXPECT_NEAR(X_marker.translation().z(), 0.35, 1e-9);
-  // dock_pose: on the floor, x into the station, 0.05 m + 0.60 m in front of the station face (the marker is 1 mm proud).
+  // dock_pose: on the floor, x into the station, where the AIMM's docking camera (0.631 m ahead of its base origin)
+  // stands 0.40 m from the marker: close enough to dock accurately, far enough for the 0.15 m marker to fill under half
+  // of the camera's 45 deg view.
   EXPECT_NEAR(X_dock.translation().z(), 0.0, 1e-12);
   EXPECT_LT((X_dock.linear().col(0) + X_marker.linear().col(2)).norm(), 1e-9);
   EXPECT_LT((X_dock.linear().col(2) - Eigen::Vector3d::UnitZ()).norm(), 1e-9);
   const Eigen::Vector3d face_to_dock = X_dock.translation() - X_marker.translation();
-  EXPECT_NEAR(face_to_dock.dot(X_marker.linear().col(2)), 0.65 - 0.001, 1e-9);
+  EXPECT_NEAR(face_to_dock.dot(X_marker.linear().col(2)), 0.40 + 0.631, 1e-9);
   EXPECT_NEAR(face_to_dock.dot(X_marker.linear().col(0)), 0.0, 1e-9);
   // The station's housing ends at the face: nothing of it sticks out toward the robot beyond the 1 mm prints.
   const mjModel* m = w.model();
