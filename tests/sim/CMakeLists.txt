@@ -11,6 +11,7 @@ foreach(name
     simulated_box_detector_test
     simulated_tracking_odometry_test
     wheelchair_model_test
+    aimm_model_test
     simulated_differential_drive_test
     world_queries_test)
   add_executable(sim_${name} ${name}.cc)
