@@ -14,6 +14,8 @@
      (models/parts/, 4/4) that the composer adds as static objects. -->
 <mujoco model="workshop">
   <option timestep="0.002" integrator="implicit"/>
+  <!-- room for the contacts of a robot composed at the origin (inside the island rack) before a seed places it -->
+  <size nconmax="1000" njmax="4000"/>
   <!-- MuJoCo scales map/znear and map/zfar by the model extent; fixing the extent at 1 makes them metres. -->
   <statistic extent="1" center="0 0 1"/>
   <visual>
@@ -274,7 +276,11 @@
          The plane's xyaxes put the image's right edge at +y: the marker reads the right way round from the room. -->
     <body name="dock_station" pos="-9.85 3 0">
       <geom name="housing" type="box" size="0.15 0.3 0.4" pos="0 0 0.4" material="workshop_dock" contype="2" conaffinity="2"/>
-      <geom name="marker" type="plane" size="0.1 0.1 0.01" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" material="workshop_marker" contype="0" conaffinity="0"/>
+      <!-- a body of its own without collidable geoms: MuJoCo 2.2's broadphase pairs every collidable body holding a
+           plane with every other body, which overflows its pair buffer with the AIMM in the scene -->
+      <body name="marker_print">
+        <geom name="marker" type="plane" size="0.1 0.1 0.01" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" material="workshop_marker" contype="0" conaffinity="0"/>
+      </body>
       <geom name="contact_l" type="box" size="0.005 0.04 0.02" pos="0.155 0.12 0.15" material="workshop_dock_contact" contype="0" conaffinity="0"/>
       <geom name="contact_r" type="box" size="0.005 0.04 0.02" pos="0.155 -0.12 0.15" material="workshop_dock_contact" contype="0" conaffinity="0"/>
       <geom name="led" type="box" size="0.005 0.05 0.01" pos="0.155 0 0.72" material="workshop_dock_led" contype="0" conaffinity="0"/>
@@ -305,7 +311,11 @@
       <geom name="ledge" type="box" size="0.19 0.015 0.008" pos="0 -0.165 0.016" material="workshop_stand" contype="2" conaffinity="2"/>
       <geom name="post" type="box" size="0.015 0.015 0.075" pos="0 0.03 0.083" material="workshop_stand" contype="2" conaffinity="2"/>
       <geom name="backing" type="box" size="0.19 0.145 0.005" pos="0 -0.04614 0.11240" xyaxes="1 0 0 0 0.766044 0.642788" material="workshop_stand" contype="2" conaffinity="2"/>
-      <geom name="print" type="plane" size="0.18 0.135 0.01" pos="0 -0.05 0.117" xyaxes="1 0 0 0 0.766044 0.642788" material="workshop_chessboard" contype="0" conaffinity="0"/>
+      <!-- a body of its own without collidable geoms: MuJoCo 2.2's broadphase pairs every collidable body holding a
+           plane with every other body, which overflows its pair buffer with the AIMM in the scene -->
+      <body name="chessboard_print">
+        <geom name="print" type="plane" size="0.18 0.135 0.01" pos="0 -0.05 0.117" xyaxes="1 0 0 0 0.766044 0.642788" material="workshop_chessboard" contype="0" conaffinity="0"/>
+      </body>
       <!-- the first inner corner findChessboardCorners returns for a view from the front (image up = up the slope):
            the top-left one, 2 squares in from the print's left and top edges; x along the first row (to the board's
            right), y along the first column (down the slope), z = x cross y (into the board) -->

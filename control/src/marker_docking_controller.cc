@@ -18,6 +18,9 @@ void MarkerDockingConfig::Validate() const {
   positive(position_tolerance_m, "position_tolerance_m");
   positive(yaw_tolerance_rad, "yaw_tolerance_rad");
   positive(timeout_s, "timeout_s");
+  if (!(bearing_blend_m >= 0.0) || !std::isfinite(bearing_blend_m)) {
+    throw ControllerConfigError("bearing_blend_m", "bearing_blend_m must be >= 0 and finite");
+  }
   if (settle_frames < 1) throw ControllerConfigError("settle_frames", "settle_frames must be >= 1");
   if (lost_frames < 1) throw ControllerConfigError("lost_frames", "lost_frames must be >= 1");
 }
@@ -54,7 +57,10 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
     if (out.missed_frames >= config_.lost_frames) out.state = State::kMarkerLost;
   } else {
     out.missed_frames = 0;
-    out.error = DockingError(X_base_camera * *X_camera_marker, X_base_marker_ref_);
+    const Eigen::Isometry3d X_base_marker = X_base_camera * *X_camera_marker;
+    out.error = DockingError(X_base_marker, X_base_marker_ref_);
+    const Eigen::Vector3d p = X_base_marker.translation(), p_ref = X_base_marker_ref_.translation();
+    out.bearing_error_rad = common::AngleDiff(std::atan2(p.y(), p.x()), std::atan2(p_ref.y(), p_ref.x()));
     const double distance = std::hypot(out.error.x, out.error.y);
     const bool within = distance <= config_.position_tolerance_m && std::abs(out.error.yaw) <= config_.yaw_tolerance_rad;
     within_ = within ? within_ + 1 : 0;
@@ -68,7 +74,10 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
         vx *= config_.max_linear_mps / speed;
         vy *= config_.max_linear_mps / speed;
       }
-      const double wz = std::clamp(config_.angular_gain * out.error.yaw, -config_.max_angular_radps,
+      // Heading: the marker's bearing far out, the docked heading near the goal (see bearing_blend_m).
+      const double blend = config_.bearing_blend_m > 0.0 ? std::clamp(1.0 - distance / config_.bearing_blend_m, 0.0, 1.0) : 1.0;
+      const double heading_error = blend * out.error.yaw + (1.0 - blend) * out.bearing_error_rad;
+      const double wz = std::clamp(config_.angular_gain * heading_error, -config_.max_angular_radps,
                                    config_.max_angular_radps);
       out.twist = {vx, vy, wz};
     }

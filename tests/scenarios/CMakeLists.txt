@@ -36,6 +36,10 @@ foreach(name config_test export_test label_accuracy_page_test)
   testbed_scenario_test(dataset_cell ${name} testbed::dataset_cell opencv_imgproc opencv_imgcodecs)
 endforeach()
 
+foreach(name config_test)
+  testbed_scenario_test(mobile_manipulator ${name} testbed::mobile_manipulator)
+endforeach()
+
 # Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
 add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>

@@ -24,6 +24,11 @@ struct MarkerDockingConfig {
   int settle_frames = 3;              // ... for this many consecutive frames (marker noise)
   int lost_frames = 10;               // frames without the marker before giving up (0.5 s at 20 Hz)
   double timeout_s = 40.0;
+  // Keep the marker in view: far from the goal the heading follows the marker's bearing (relative to its bearing at
+  // the reference) instead of the final heading, so turning never swings the camera off the marker; within this
+  // distance of the goal the heading blends linearly into the docked heading. 0: always the docked heading (the
+  // plain proportional law, which loses the marker from large attack angles).
+  double bearing_blend_m = 0.3;
 
   // Throws ControllerConfigError (field = the member name) on a non-positive or non-finite value.
   void Validate() const;
@@ -41,6 +46,7 @@ class MarkerDockingController {
     State state = State::kDocking;
     common::BodyTwist twist;        // zero unless kDocking with the marker in view
     common::PlanarPose error;       // the last error computed (base frame, toward the docked pose)
+    double bearing_error_rad = 0.0;  // the marker's bearing from the base minus its bearing at the reference
     bool marker_seen = false;       // this frame
     int missed_frames = 0;          // consecutive frames without the marker
   };

@@ -1,0 +1,113 @@
+// The mobile-manipulator scenario loader (scenarios/mobile_manipulator/config.h): the shipped docking envelope loads
+// as written with one seed per cell and the coarse grid as its CI seeds, seed numbers name the same cells in both
+// forms, and each kind of mistake in a file is a ScenarioError naming the file and the field.
+#include "scenarios/mobile_manipulator/config.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+namespace scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string SourcePath(const std::string& relative) { return std::string(TESTBED_SOURCE_DIR) + "/" + relative; }
+
+std::string Yaml(const std::string& task = "dock_envelope", const std::string& envelope =
+                     "envelope: {attack_angles_deg: [-20, 0, 20], distances_m: [0.5, 1.0], ci_attack_angles_deg: [0],"
+                     " ci_distances_m: [1.0]}\n",
+                 const std::string& extra = "") {
+  return "kind: mobile_manipulator\n"
+         "name: test/aimm\n"
+         "scene: " + SourcePath("scenes/workshop.xml") + "\n"
+         "task: " + task + "\n" + envelope + extra +
+         "criteria:\n"
+         "  - {metric: dock_success_rate_outside_reference_region, op: \">=\", threshold: 1.0}\n";
+}
+
+class MobileManipulatorConfigTest : public ::testing::Test {
+ protected:
+  std::string Write(const std::string& text) {
+    const fs::path p = fs::temp_directory_path() / ("aimm_config_test_" + std::to_string(getpid()) + "_" +
+                                                    std::to_string(n_++) + ".yaml");
+    std::ofstream(p) << text;
+    files_.push_back(p);
+    return p.string();
+  }
+  void TearDown() override {
+    for (const auto& f : files_) fs::remove(f);
+  }
+  void ExpectError(const std::string& text, const std::string& field, const std::string& what = "") {
+    const std::string file = Write(text);
+    try {
+      LoadMobileManipulatorScenario(file);
+      ADD_FAILURE() << "no error for field " << field;
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+      EXPECT_EQ(e.file(), file);
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  }
+  std::vector<fs::path> files_;
+  int n_ = 0;
+};
+
+TEST_F(MobileManipulatorConfigTest, ShippedEnvelopeLoadsWithOneSeedPerCellAndTheCoarseGridFirst) {
+  const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/dock_envelope.yaml"));
+  EXPECT_EQ(c.name, "aimm/dock_envelope");
+  EXPECT_EQ(c.seeds, 11 * 6);
+  EXPECT_EQ(c.ci_seeds, 6 * 3);
+  std::set<std::pair<long, long>> cells;
+  for (int s = 1; s <= c.seeds; ++s) {
+    const EnvelopeCell k = c.CellOfSeed(s);
+    cells.insert({std::lround(k.attack_angle_rad * 180 / M_PI), std::lround(k.distance_m * 100)});
+    if (s <= c.ci_seeds) {  // the coarse grid
+      EXPECT_NE(std::lround(std::abs(k.attack_angle_rad) * 180 / M_PI) % 20, 0) << s;
+      EXPECT_TRUE(std::abs(k.distance_m - 0.4) < 1e-9 || std::abs(k.distance_m - 1.2) < 1e-9 ||
+                  std::abs(k.distance_m - 2.0) < 1e-9) << s;
+    }
+    // The reference fails beyond 45 deg closer than 60 cm: only the +-50 deg cells at 0.4 m.
+    EXPECT_EQ(k.in_reference_failure_region,
+              std::abs(k.attack_angle_rad) > 46 * M_PI / 180 && k.distance_m < 0.59) << s;
+  }
+  EXPECT_EQ(cells.size(), 66u);  // every cell once
+  EXPECT_GT(c.calibration_error.translation_m, 0.0);
+}
+
+TEST_F(MobileManipulatorConfigTest, SmallFileLoads) {
+  const auto c = LoadMobileManipulatorScenario(Write(Yaml()));
+  EXPECT_EQ(c.seeds, 6);
+  EXPECT_EQ(c.ci_seeds, 1);
+  EXPECT_NEAR(c.CellOfSeed(1).distance_m, 1.0, 1e-12);  // the CI cell first
+  EXPECT_NEAR(c.CellOfSeed(1).attack_angle_rad, 0.0, 1e-12);
+  EXPECT_EQ(c.CellOfSeed(7).repeat, 1);
+}
+
+TEST_F(MobileManipulatorConfigTest, MistakesNameTheField) {
+  ExpectError(Yaml("fetch_everything"), "task", "unknown task");
+  ExpectError(Yaml("dock_envelope", ""), "envelope", "required");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [], distances_m: [1]}\n"), "envelope.attack_angles_deg");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1], ci_distances_m: [2]}\n"),
+              "envelope.ci_distances_m", "subset");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [100], distances_m: [1]}\n"),
+              "envelope.attack_angles_deg", "90");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1], spacing: 2}\n"),
+              "envelope.spacing", "unknown key");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
+                   "docking: {controller: {max_linear_mps: -1}}\n"),
+              "docking.controller.max_linear_mps");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n", "robot: {model: tank}\n"),
+              "robot.model", "unknown model");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
+                   "docking: {width: 4000}\n"),
+              "docking.width/height");
+}
+
+}  // namespace
+}  // namespace scenarios
