@@ -8,6 +8,8 @@
 # public headers.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET_FLOAT64 REQUIRED IMPORTED_TARGET GLOBAL bullet-float64)
+# yaml-cpp reads the map_server map files (occupancy_grid_io); PRIVATE, behind plain-data functions.
+find_package(yaml-cpp REQUIRED)
 
 # The plain message types control/ hands out (wheel speed commands, wheel layouts, joint moves): what a motor
 # driver or joint controller takes, and what the simulator's actuators execute. Types only, in their own include
@@ -33,9 +35,10 @@ add_library(testbed_control
   src/door_approach_controller.cc
   src/door_target_selector.cc
   src/swerve_kinematics.cc
+  src/occupancy_grid_io.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(testbed_control
   PUBLIC testbed::control_messages Eigen3::Eigen testbed::common
-  PRIVATE PkgConfig::BULLET_FLOAT64 testbed_warnings)
+  PRIVATE PkgConfig::BULLET_FLOAT64 yaml-cpp testbed_warnings)
