@@ -36,6 +36,7 @@ add_library(testbed_control
   src/door_target_selector.cc
   src/swerve_kinematics.cc
   src/occupancy_grid_io.cc
+  src/dijkstra_planner.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
