@@ -15,7 +15,8 @@ foreach(test_name
     door_target_selector_test
     swerve_kinematics_test
     occupancy_grid_io_test
-    dijkstra_planner_test)
+    dijkstra_planner_test
+    path_follower_test)
   add_executable(${test_name} ${test_name}.cc)
   target_link_libraries(${test_name} PRIVATE testbed::control GTest::gtest_main testbed_warnings)
   gtest_discover_tests(${test_name} TEST_PREFIX "control.")
