@@ -1,5 +1,6 @@
 # Deployable control library: estimates and goals in; body twists, wheel speeds, swerve setpoints, paths, joint
-# configurations and timed arm moves out. No simulator dependency: the same code must run on the robot (shared/CONVENTIONS.md).
+# configurations and timed arm moves out. No simulator dependency: the same code must run on the robot
+# (shared/CONVENTIONS.md).
 
 # Bullet (collision and swept-volume checks of the arm, without the simulator). Debian ships a float and a
 # double build; we link the double one (bullet-float64), whose pkg-config flags carry BT_USE_DOUBLE_PRECISION:
@@ -11,9 +12,10 @@ pkg_check_modules(BULLET_FLOAT64 REQUIRED IMPORTED_TARGET GLOBAL bullet-float64)
 # yaml-cpp reads the map_server map files (occupancy_grid_io); PRIVATE, behind plain-data functions.
 find_package(yaml-cpp REQUIRED)
 
-# The plain message types control/ hands out (wheel speed commands, swerve setpoints, wheel layouts, joint moves): what a motor
-# driver or joint controller takes, and what the simulator's actuators execute. Types only, in their own include
-# folder, so sim/ executes commands without seeing (or linking) the controllers and kinematics that make them.
+# The plain message types control/ hands out (wheel speed commands, swerve setpoints, wheel layouts, joint
+# moves): what a motor driver or joint controller takes, and what the simulator's actuators execute. Types only,
+# in their own include folder, so sim/ executes commands without seeing (or linking) the controllers and
+# kinematics that make them.
 add_library(testbed_control_messages INTERFACE)
 add_library(testbed::control_messages ALIAS testbed_control_messages)
 target_include_directories(testbed_control_messages INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/messages)

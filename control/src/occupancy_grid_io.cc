@@ -309,16 +309,16 @@ CostMap InflateObstacles(const common::OccupancyGrid& grid, const InflationConfi
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto is_obstacle = [&](int8_t c) {
-    return c == common::OccupancyGrid::kOccupied || (config.unknown_is_obstacle && c == common::OccupancyGrid::kUnknown);
+    return c == common::OccupancyGrid::kOccupied ||
+           (config.unknown_is_obstacle && c == common::OccupancyGrid::kUnknown);
   };
   // Squared distance in cells: columns first, then rows (the transform is separable).
   std::vector<double> sq(n);
   for (size_t i = 0; i < n; ++i) sq[i] = is_obstacle(grid.cells[i]) ? 0.0 : kInf;
   const int longest = std::max(w, h);
-  std::vector<double> f(static_cast<size_t>(longest)), d(static_cast<size_t>(longest)), z(static_cast<size_t>(longest) + 1);
-  std::vector<int> v(static_cast<size_t>(longest));
-  f.resize(static_cast<size_t>(h));
-  d.resize(static_cast<size_t>(h));
+  const size_t longest_n = static_cast<size_t>(longest);
+  std::vector<double> f(static_cast<size_t>(h)), d(static_cast<size_t>(h)), z(longest_n + 1);
+  std::vector<int> v(longest_n);
   for (int ix = 0; ix < w; ++ix) {
     for (int iy = 0; iy < h; ++iy) f[iy] = sq[static_cast<size_t>(iy) * w + ix];
     DistanceTransform1D(f, d, v, z);

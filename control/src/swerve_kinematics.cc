@@ -146,7 +146,8 @@ SwerveInverseResult SwerveKinematics::InverseRateLimited(const common::BodyTwist
     SwerveModuleState& m = out.command.modules[i];
     // Roll at the part of the target velocity that the wheel's commanded direction can carry (its projection), so a
     // module still turning does not push the base sideways; then slow every module by the common factor.
-    const double along = velocities[i].x() * std::cos(m.steer_angle_rad) + velocities[i].y() * std::sin(m.steer_angle_rad);
+    const double along =
+        velocities[i].x() * std::cos(m.steer_angle_rad) + velocities[i].y() * std::sin(m.steer_angle_rad);
     m.wheel_rate_radps = alignment * along / geometry_.wheel_radius_m;
   }
   return out;

@@ -60,8 +60,8 @@ class MarkerDockingController {
   // t in seconds. With X_base_marker = X_base_camera * X_camera_marker, the docked pose in the base frame is
   // X_base_dock = X_base_marker * inverse(X_base_marker_ref), projected to the ground plane. A missed frame stops
   // the base at once (zero twist); max_missed_frames consecutive ones while docking give kMarkerLost, while docked
-  // the base stays kDocked (it stands still anyway). kMarkerLost and kTimeout are final until Reset. Throws std::invalid_argument when t goes backward or is not finite, or a pose
-  // is not finite.
+  // the base stays kDocked (it stands still anyway). kMarkerLost and kTimeout are final until Reset. Throws
+  // std::invalid_argument when t goes backward or is not finite, or a pose is not finite.
   Output Update(const std::optional<Eigen::Isometry3d>& X_camera_marker, const Eigen::Isometry3d& X_base_camera,
                 double t);
 
