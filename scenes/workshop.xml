@@ -5,7 +5,8 @@
      World frame: origin at the floor centre, z up; the floor spans x in [-10, 10], y in [-7.5, 7.5] (20 m x 15 m),
      walls 4.0 m high (no ceiling: the hall's roof is far above, out of every view).
      Layout (aisles 2 m or wider between any two obstacles that a 1.2 x 0.8 m base must pass between):
-       -x wall: dock_station (y = 3, facing +x), part_table beside it (+y), tool cabinets (y -4..-1)
+       -x wall: dock_station (y = 3, facing +x), part_table beside it (+y), charging_station (y = 0.8), tool cabinets
+       (y -4..-1)
        +y wall: rack_north (x -6..6), +x wall: bench_east (y 2..5), -y wall: rack_south (x -4..8)
        island: back-to-back racks (x -1.5..4.5, y -1.1..1.1), bench_island (x 1..3, y -4.2..-3.2)
        columns: 0.4 m square at (-4.5, +-1.5) and (7, +-1.5)
@@ -31,6 +32,8 @@
     <material name="workshop_concrete" texture="workshop_concrete_tex" texrepeat="10 7.5" specular="0.1" shininess="0.2"/>
     <!-- the printed targets (models/textures/, written by tests/sim/make_workshop_textures.cc) -->
     <texture name="workshop_marker_tex" type="2d" file="../models/textures/aruco_4x4_50_id7.png"/>
+    <texture name="workshop_charging_marker_tex" type="2d" file="../models/textures/aruco_4x4_50_id8.png"/>
+    <material name="workshop_charging_marker" texture="workshop_charging_marker_tex" texrepeat="1 1" specular="0" shininess="0" emission="0.3"/>
     <material name="workshop_marker" texture="workshop_marker_tex" texrepeat="1 1" specular="0" shininess="0" emission="0.3"/>
     <texture name="workshop_chessboard_tex" type="2d" file="../models/textures/chessboard_9x6.png"/>
     <material name="workshop_chessboard" texture="workshop_chessboard_tex" texrepeat="1 1" specular="0" shininess="0" emission="0.3"/>
@@ -288,6 +291,21 @@
       <site name="dock_marker" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" size="0.01" rgba="1 0 0 0" group="4"/>
       <!-- docked base: the AIMM's docking camera (0.631 m ahead of its base origin) 0.40 m from the marker -->
       <site name="dock_pose" pos="1.182 0 0" xyaxes="-1 0 0 0 -1 0" size="0.01" rgba="1 0 0 0" group="4"/>
+    </body>
+
+    <!-- charging station in the west bay between the tool cabinets (y <= -1.05) and the workstation (y >= 2.7): the same
+         housing and print with marker id 8. Its approach is clear for the docking envelope of paper 002 Sec. 4 (starts
+         at +-50 deg from its normal, the docking camera up to 2 m from the marker, the base behind it). -->
+    <body name="charging_station" pos="-9.85 0.8 0">
+      <geom name="charging_housing" type="box" size="0.15 0.3 0.4" pos="0 0 0.4" material="workshop_dock" contype="2" conaffinity="2"/>
+      <body name="charging_marker_print">
+        <geom name="charging_marker" type="plane" size="0.1 0.1 0.01" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" material="workshop_charging_marker" contype="0" conaffinity="0"/>
+      </body>
+      <geom name="charging_contact_l" type="box" size="0.005 0.04 0.02" pos="0.155 0.12 0.15" material="workshop_dock_contact" contype="0" conaffinity="0"/>
+      <geom name="charging_contact_r" type="box" size="0.005 0.04 0.02" pos="0.155 -0.12 0.15" material="workshop_dock_contact" contype="0" conaffinity="0"/>
+      <geom name="charging_led" type="box" size="0.005 0.05 0.01" pos="0.155 0 0.72" material="workshop_dock_led" contype="0" conaffinity="0"/>
+      <site name="charging_marker" pos="0.151 0 0.35" xyaxes="0 1 0 0 0 1" size="0.01" rgba="1 0 0 0" group="4"/>
+      <site name="charging_pose" pos="1.182 0 0" xyaxes="-1 0 0 0 -1 0" size="0.01" rgba="1 0 0 0" group="4"/>
     </body>
 
     <!-- workstation table for the parts, on the docked robot's front-right (+y): 1.2 (x) x 0.8 (y) m, top at 0.80 m, its

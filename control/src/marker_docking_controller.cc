@@ -18,6 +18,9 @@ void MarkerDockingConfig::Validate() const {
   positive(position_tolerance_m, "position_tolerance_m");
   positive(yaw_tolerance_rad, "yaw_tolerance_rad");
   positive(timeout_s, "timeout_s");
+  if (!(line_of_sight_rate_share >= 0.0) || !std::isfinite(line_of_sight_rate_share)) {
+    throw ControllerConfigError("line_of_sight_rate_share", "line_of_sight_rate_share must be >= 0 and finite");
+  }
   if (!(bearing_blend_m >= 0.0) || !std::isfinite(bearing_blend_m)) {
     throw ControllerConfigError("bearing_blend_m", "bearing_blend_m must be >= 0 and finite");
   }
@@ -59,7 +62,9 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
     out.missed_frames = 0;
     const Eigen::Isometry3d X_base_marker = X_base_camera * *X_camera_marker;
     out.error = DockingError(X_base_marker, X_base_marker_ref_);
-    const Eigen::Vector3d p = X_base_marker.translation(), p_ref = X_base_marker_ref_.translation();
+    // Bearings seen from the camera (what decides whether the marker stays in the image), in the base frame.
+    const Eigen::Vector3d camera = X_base_camera.translation();
+    const Eigen::Vector3d p = X_base_marker.translation() - camera, p_ref = X_base_marker_ref_.translation() - camera;
     out.bearing_error_rad = common::AngleDiff(std::atan2(p.y(), p.x()), std::atan2(p_ref.y(), p_ref.x()));
     const double distance = std::hypot(out.error.x, out.error.y);
     const bool within = distance <= config_.position_tolerance_m && std::abs(out.error.yaw) <= config_.yaw_tolerance_rad;
@@ -73,6 +78,15 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
       if (speed > config_.max_linear_mps) {
         vx *= config_.max_linear_mps / speed;
         vy *= config_.max_linear_mps / speed;
+      }
+      const double range = std::hypot(p.x(), p.y());
+      if (config_.line_of_sight_rate_share > 0.0 && range > 1e-6) {
+        const double v_perpendicular = std::abs(vx * p.y() - vy * p.x()) / range;
+        const double allowed = config_.line_of_sight_rate_share * config_.max_angular_radps * range;
+        if (v_perpendicular > allowed) {
+          vx *= allowed / v_perpendicular;
+          vy *= allowed / v_perpendicular;
+        }
       }
       // Heading: the marker's bearing far out, the docked heading near the goal (see bearing_blend_m).
       const double blend = config_.bearing_blend_m > 0.0 ? std::clamp(1.0 - distance / config_.bearing_blend_m, 0.0, 1.0) : 1.0;

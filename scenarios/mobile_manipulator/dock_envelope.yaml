@@ -7,8 +7,11 @@ description: >-
   distance and fails only beyond 45 deg closer than 60 cm, where the marker leaves the camera's view.
 scene: ../../scenes/workshop.xml
 task: dock_envelope
+# At the charging station in the west bay: its approach is clear of the workstation's table for every start.
 docking:
-  marker_id: 7
+  marker_site: charging_marker
+  docked_pose_site: charging_pose
+  marker_id: 8
   dictionary: DICT_4X4_50
   marker_side_m: 0.15
   camera: docking_cam

@@ -178,6 +178,26 @@ double World::DeepestPenetration() const {
   return deepest;
 }
 
+int World::ContactsAgainst(const std::vector<int>& geoms, const std::vector<int>& allowed) const {
+  std::vector<char> mine(model_->ngeom, 0), ok(model_->ngeom, 0);
+  for (int g : geoms) mine.at(g) = 1;
+  for (int g : allowed) ok.at(g) = 1;
+  int n = 0;
+  for (int i = 0; i < data_->ncon; ++i) {
+    const int a = data_->contact[i].geom1, b = data_->contact[i].geom2;
+    if ((mine[a] && !mine[b] && !ok[b]) || (mine[b] && !mine[a] && !ok[a])) ++n;
+  }
+  return n;
+}
+
+std::vector<int> World::GroundPlanes() const {
+  std::vector<int> planes;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->geom_type[g] == mjGEOM_PLANE && model_->geom_bodyid[g] == 0) planes.push_back(g);
+  }
+  return planes;
+}
+
 double World::JointAngle(int joint) const { return data_->qpos[model_->jnt_qposadr[joint]]; }
 
 void World::SetControl(int actuator, double value) { data_->ctrl[actuator] = value; }

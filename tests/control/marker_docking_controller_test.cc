@@ -49,8 +49,9 @@ struct LoopResult {
 // Docked base pose: 0.4 m camera-to-marker, facing the marker.
 const common::PlanarPose kDocked{2.0 - 0.4 - 0.6, 0.0, 0.0};
 
+// half_fov_rad > 0: the camera sees the marker only within this horizontal angle of its optical axis.
 LoopResult RunLoop(common::PlanarPose base, const Eigen::Isometry3d& stated_base_camera, MarkerDockingConfig config,
-                   int blind_from = -1, int blind_frames = 0) {
+                   int blind_from = -1, int blind_frames = 0, double half_fov_rad = 0.0) {
   const Eigen::Isometry3d X_wm = WorldMarker(), X_bc_true = TrueBaseCamera();
   auto camera_marker = [&](const common::PlanarPose& b) {
     return (Planar(b.x, b.y, b.yaw) * X_bc_true).inverse() * X_wm;
@@ -61,7 +62,9 @@ LoopResult RunLoop(common::PlanarPose base, const Eigen::Isometry3d& stated_base
   const double dt = 0.05;
   MarkerDockingController::Output out;
   for (int k = 0; k < 2000; ++k) {
-    const bool blind = k >= blind_from && k < blind_from + blind_frames;
+    bool blind = k >= blind_from && k < blind_from + blind_frames;
+    const Eigen::Vector3d in_camera = camera_marker(base).translation();
+    if (half_fov_rad > 0.0 && std::abs(std::atan2(in_camera.x(), in_camera.z())) > half_fov_rad) blind = true;
     std::optional<Eigen::Isometry3d> seen;
     if (!blind) seen = camera_marker(base);
     out = controller.Update(k * dt, seen, stated_base_camera);
@@ -108,6 +111,26 @@ TEST(MarkerDockingController, MarkerMissingTooLongIsMarkerLostAndShortGapsAreBri
   EXPECT_EQ(RunLoop({-1.0, 0.3, 0.2}, TrueBaseCamera(), config, 5, 9).state, MarkerDockingController::State::kDocked);
   EXPECT_EQ(RunLoop({-1.0, 0.3, 0.2}, TrueBaseCamera(), config, 5, 10).state,
             MarkerDockingController::State::kMarkerLost);
+}
+
+// From 50 deg off the station's normal at 1.2 m, with a 58 deg wide camera: the plain proportional law turns to the
+// docked heading while it translates and swings the camera off the marker; following the marker's bearing and
+// slowing the translation that turns the line of sight keep it in view to the end.
+TEST(MarkerDockingController, KeepsTheMarkerInViewFromLargeAttackAngles) {
+  const double half_fov = 29.0 * M_PI / 180.0;
+  const double a = 50.0 * M_PI / 180.0, d = 1.2;
+  // Camera on the ray at 50 deg from the marker's normal (-x), looking at the marker.
+  const Eigen::Vector2d marker(2.0, 0.0), ray(-std::cos(a), std::sin(a));
+  const Eigen::Vector2d camera = marker + d * ray;
+  const double yaw = std::atan2(-ray.y(), -ray.x());
+  const common::PlanarPose start{camera.x() - 0.6 * std::cos(yaw), camera.y() - 0.6 * std::sin(yaw), yaw};
+  MarkerDockingConfig plain;
+  plain.bearing_blend_m = 0.0;
+  plain.line_of_sight_rate_share = 0.0;
+  EXPECT_EQ(RunLoop(start, TrueBaseCamera(), plain, -1, 0, half_fov).state, MarkerDockingController::State::kMarkerLost);
+  const LoopResult r = RunLoop(start, TrueBaseCamera(), MarkerDockingConfig{}, -1, 0, half_fov);
+  ASSERT_EQ(r.state, MarkerDockingController::State::kDocked);
+  EXPECT_LT(std::hypot(r.base.x - kDocked.x, r.base.y - kDocked.y), 0.005);
 }
 
 TEST(MarkerDockingController, TimesOut) {

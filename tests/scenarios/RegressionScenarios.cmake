@@ -50,7 +50,14 @@ foreach(scenario
   add_scenario_regression_test(${scenario})
 endforeach()
 
+# Mobile manipulator (kind: mobile_manipulator).
+foreach(scenario
+    mobile_manipulator/dock_envelope)
+  add_scenario_regression_test(${scenario})
+endforeach()
+
 # One replay per system, of its last CI seed (it ran after the others in the full run) or its last case.
 add_scenario_replay_test(furniture/goal_distance_sweep 4)
 add_scenario_replay_test(wheelchair/approach_door 3)
 add_scenario_replay_test(dataset_cell/reference_cell 1)
+add_scenario_replay_test(mobile_manipulator/dock_envelope 18)

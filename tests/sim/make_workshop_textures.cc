@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   const bool ok = cv::imwrite(dir + "/" + workshop_textures::kMarkerFile, workshop_textures::MarkerImage()) &&
+                  cv::imwrite(dir + "/" + workshop_textures::kChargingMarkerFile,
+                              workshop_textures::MarkerImage(workshop_textures::kChargingMarkerId)) &&
                   cv::imwrite(dir + "/" + workshop_textures::kChessboardFile, workshop_textures::ChessboardImage());
   if (!ok) {
     std::fprintf(stderr, "cannot write into %s\n", dir.c_str());

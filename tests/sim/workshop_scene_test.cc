@@ -131,6 +131,14 @@ TEST(WorkshopTextures, CommittedPngsAreTheGeneratorsOutput) {
   EXPECT_EQ(cv::countNonZero(marker != marker_expected), 0);
   EXPECT_EQ(cv::countNonZero(board != board_expected), 0);
   EXPECT_EQ(marker.cols, 600);
+  const cv::Mat charging = cv::imread(SourcePath("models/textures/") + wt::kChargingMarkerFile, cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(charging.size(), marker_expected.size());
+  EXPECT_EQ(cv::countNonZero(charging != wt::MarkerImage(wt::kChargingMarkerId)), 0);
+  std::vector<int> ids;
+  std::vector<std::vector<cv::Point2f>> corners;
+  cv::aruco::detectMarkers(charging, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), corners, ids);
+  ASSERT_EQ(ids.size(), 1u);
+  EXPECT_EQ(ids[0], wt::kChargingMarkerId);
 }
 
 TEST(WorkshopTextures, MarkerPngDecodesToItsIdWithAQuietZone) {

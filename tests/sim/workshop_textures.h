@@ -8,7 +8,7 @@
 
 namespace workshop_textures {
 
-// ArUco marker: DICT_4X4_50 id 7. Its black square is 6 cells (4 x 4 data bits in a one-cell black border); the
+// ArUco marker of the workstation's docking station: DICT_4X4_50 id 7. Its black square is 6 cells (4 x 4 data bits in a one-cell black border); the
 // texture adds a white quiet zone of one cell on every side, so the texture is 8 cells = 600 px wide and the black
 // square takes 6/8 of it (0.15 m of a 0.20 m plane in the scene).
 constexpr int kMarkerId = 7;
@@ -18,10 +18,14 @@ constexpr int kMarkerCells = 6;      // black square, in cells
 constexpr int kMarkerQuietCells = 1; // white border each side, in cells
 constexpr int kMarkerTexturePx = (kMarkerCells + 2 * kMarkerQuietCells) * kMarkerCellPx;  // 600
 constexpr char kMarkerFile[] = "aruco_4x4_50_id7.png";
+// The charging station's marker (the docking envelope is tested there, in a bay with a clear approach): id 8, the
+// same layout.
+constexpr int kChargingMarkerId = 8;
+constexpr char kChargingMarkerFile[] = "aruco_4x4_50_id8.png";
 
-inline cv::Mat MarkerImage() {
+inline cv::Mat MarkerImage(int id = kMarkerId) {
   cv::Mat marker;
-  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(kMarkerDictionary), kMarkerId, kMarkerCells * kMarkerCellPx,
+  cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(kMarkerDictionary), id, kMarkerCells * kMarkerCellPx,
                         marker, 1);
   cv::Mat texture(kMarkerTexturePx, kMarkerTexturePx, CV_8UC1, cv::Scalar(255));
   marker.copyTo(texture(cv::Rect(kMarkerQuietCells * kMarkerCellPx, kMarkerQuietCells * kMarkerCellPx, marker.cols,

@@ -124,6 +124,21 @@ TEST_F(WorldQueries, DeepestPenetrationIsTheDeepestOfAllContacts) {
   EXPECT_NEAR(w.DeepestPenetration(), -0.07, 1e-9);
 }
 
+TEST_F(WorldQueries, ContactsAgainstCountsOnlyContactsWithGeomsNotAllowed) {
+  World& w = *world_;
+  const int spinner = Id(mjOBJ_GEOM, "spinner_geom"), ball = Id(mjOBJ_GEOM, "spinner_ball");
+  const int block = Id(mjOBJ_GEOM, "block_geom"), other_ball = Id(mjOBJ_GEOM, "ball_geom");
+  w.Forward();
+  EXPECT_EQ(w.ContactsAgainst({spinner, ball}, {}), 0);  // nothing touches yet
+  w.SetStaticPose("block", At(0.15, 0.0, 1.0));  // into the spinner's box
+  w.Forward();
+  EXPECT_GT(w.ContactsAgainst({spinner, ball}, {}), 0);
+  EXPECT_EQ(w.ContactsAgainst({spinner, ball}, {block}), 0);  // the block is allowed
+  EXPECT_EQ(w.ContactsAgainst({other_ball}, {}), 0);          // the other ball touches nothing
+  EXPECT_GT(w.ContactsAgainst({block}, {}), 0);               // either side of a contact counts
+  EXPECT_TRUE(w.GroundPlanes().empty());                      // this scene has no floor
+}
+
 TEST_F(WorldQueries, OffscreenSizeIsTheScenesOffscreenFramebuffer) {
   EXPECT_EQ(world_->offscreen_width(), 800);
   EXPECT_EQ(world_->offscreen_height(), 600);

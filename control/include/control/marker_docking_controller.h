@@ -29,6 +29,10 @@ struct MarkerDockingConfig {
   // distance of the goal the heading blends linearly into the docked heading. 0: always the docked heading (the
   // plain proportional law, which loses the marker from large attack angles).
   double bearing_blend_m = 0.3;
+  // The translation turns the camera's line of sight to the marker at |v_perpendicular| / range; it is slowed so that this
+  // stays within this share of max_angular_radps, so the heading can keep up and the marker stays in view.
+  // 0: no limit.
+  double line_of_sight_rate_share = 0.5;
 
   // Throws ControllerConfigError (field = the member name) on a non-positive or non-finite value.
   void Validate() const;
@@ -46,7 +50,7 @@ class MarkerDockingController {
     State state = State::kDocking;
     common::BodyTwist twist;        // zero unless kDocking with the marker in view
     common::PlanarPose error;       // the last error computed (base frame, toward the docked pose)
-    double bearing_error_rad = 0.0;  // the marker's bearing from the base minus its bearing at the reference
+    double bearing_error_rad = 0.0;  // the marker's bearing from the camera minus its bearing at the reference
     bool marker_seen = false;       // this frame
     int missed_frames = 0;          // consecutive frames without the marker
   };

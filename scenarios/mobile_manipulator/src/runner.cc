@@ -53,6 +53,10 @@ struct MobileManipulatorRunner::Impl {
   // The docking camera's optical frame in the base frame as the model mounts it (the robot's drawings).
   Eigen::Isometry3d X_base_camera_nominal = Eigen::Isometry3d::Identity();
   std::vector<int> robot_geoms;
+  std::vector<int> floor;  // the geoms the wheels may touch
+
+  // Contacts of the robot with anything but the floor: a collision.
+  int Collisions() const { return world->ContactsAgainst(robot_geoms, floor); }
 
   PlanarPose TrueBase() const { return PlanarOf(world->SitePose(base_site)); }
 
@@ -116,6 +120,7 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   I.kinematics = std::make_unique<control::SwerveKinematics>(c.swerve);
   I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.docking.width, c.docking.height);
   I.robot_geoms = world.GeomsOf(c.robot);
+  I.floor = world.GroundPlanes();
 
   world.Forward();
   I.X_world_marker = world.SitePose(I.marker_site);
@@ -190,6 +195,10 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   const Eigen::Vector2d base = cam - Eigen::Rotation2Dd(yaw) * offset;
   res.start = {base.x(), base.y(), common::WrapAngle(yaw)};
   if (auto bad = I.Place(res.start)) return fail(*bad);
+  // A start inside the scene's furniture would explode rather than dock: the cell is not a valid start here.
+  if (I.Collisions() > 0) {
+    return fail("the start pose collides with the scene (" + std::to_string(I.Collisions()) + " contacts)");
+  }
 
   // 3. The closed loop at the camera's rate.
   control::MarkerDockingController law(c.docking.controller, X_base_marker_ref);
@@ -199,6 +208,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   for (int k = 0; k < control::kSwerveModuleCount; ++k) commanded[k] = I.drive->Measured(world)[k].steer_angle_rad;
   const double t0 = world.time();
   std::vector<double> marker_errors_mm;
+  int collision_frames = 0;
   control::MarkerDockingController::Output out;
   const int max_frames = static_cast<int>(std::ceil(c.docking.controller.timeout_s * c.docking.rate_hz)) + 2;
   for (int frame = 0; frame < max_frames; ++frame) {
@@ -222,6 +232,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
       marker_errors_mm.push_back(1000.0 * (truth.translation() - est.X_camera_marker.translation()).norm());
     }
     res.marker_seen.push_back(est.found());
+    if (I.Collisions() > 0) ++collision_frames;
     {
       perception::StageTimer::ScopedStage s(&timer, "control");
       out = law.Update(t, X_camera_marker, X_base_camera_stated);
@@ -277,6 +288,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     path += std::hypot(res.truth[i].x - res.truth[i - 1].x, res.truth[i].y - res.truth[i - 1].y);
   }
   M["dock_path_length_m"] = path;
+  M["collision_frames"] = collision_frames;
   double sum = 0.0;
   for (double v : marker_errors_mm) sum += v;
   M["marker_position_error_mean_mm"] = marker_errors_mm.empty() ? NAN : sum / marker_errors_mm.size();

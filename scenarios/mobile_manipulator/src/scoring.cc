@@ -30,6 +30,8 @@ const MetricCatalogue& MobileManipulatorMetrics() {
            "runs that did not dock although their cell lies outside the reference's failure region"});
     c.Add({"marker_position_error_mean_mm", "mm", Pooling::kMean,
            "mean error of the estimated marker position in the camera frame over the frames it was found"});
+    c.Add({"collision_frames", "count", Pooling::kSum,
+           "docking frames in which the robot touched anything but the floor (read from the simulator's contacts)"});
     c.Add({"marker_seen_share", "1", Pooling::kMean, "share of docking frames in which the marker was found"});
     c.Add({"reference_pose_offset_m", "m", Pooling::kMax,
            "how far from the docked pose site the robot settled when the reference was recorded"});

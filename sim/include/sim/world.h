@@ -107,6 +107,11 @@ class World {
   int offscreen_height() const { return model_->vis.global.offheight; }
   // The most negative contact distance after Forward() (0 without contacts): how deep two bodies interpenetrate.
   double DeepestPenetration() const;
+  // Contacts (after Forward() or a step) between one of `geoms` and a geom that is neither one of them nor one of
+  // `allowed` (e.g. the robot's geoms against anything but the floor): a collision, for scoring.
+  int ContactsAgainst(const std::vector<int>& geoms, const std::vector<int>& allowed) const;
+  // The plane geoms fixed to the world (the floor): what wheels are allowed to touch.
+  std::vector<int> GroundPlanes() const;
   // The angle of a hinge joint (its qpos), e.g. a wheel's.
   double JointAngle(int joint) const;
   // Sets an actuator's control input, e.g. a velocity servo's target.
