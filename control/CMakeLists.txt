@@ -41,6 +41,7 @@ add_library(testbed_control
   src/occupancy_grid_io.cc
   src/dijkstra_planner.cc
   src/path_follower.cc
+  src/swerve_odometry.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

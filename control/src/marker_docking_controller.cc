@@ -16,6 +16,12 @@ void MarkerDockingConfig::Validate() const {
   positive(max_linear_mps, "max_linear_mps");
   positive(max_angular_radps, "max_angular_radps");
   positive(position_tolerance_m, "position_tolerance_m");
+  if (!(min_linear_mps >= 0.0) || !(min_linear_mps <= max_linear_mps)) {
+    throw ControllerConfigError("min_linear_mps", "min_linear_mps must lie within [0, max_linear_mps]");
+  }
+  if (!(min_angular_radps >= 0.0) || !(min_angular_radps <= max_angular_radps)) {
+    throw ControllerConfigError("min_angular_radps", "min_angular_radps must lie within [0, max_angular_radps]");
+  }
   positive(yaw_tolerance_rad, "yaw_tolerance_rad");
   positive(timeout_s, "timeout_s");
   if (!(line_of_sight_rate_share >= 0.0) || !std::isfinite(line_of_sight_rate_share)) {
@@ -75,6 +81,10 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
       // Proportional on each axis; the linear part scaled as a vector so the base heads straight for the goal.
       double vx = config_.linear_gain * out.error.x, vy = config_.linear_gain * out.error.y;
       const double speed = std::hypot(vx, vy);
+      if (distance > config_.position_tolerance_m && speed > 0.0 && speed < config_.min_linear_mps) {
+        vx *= config_.min_linear_mps / speed;
+        vy *= config_.min_linear_mps / speed;
+      }
       if (speed > config_.max_linear_mps) {
         vx *= config_.max_linear_mps / speed;
         vy *= config_.max_linear_mps / speed;
@@ -91,8 +101,11 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
       // Heading: the marker's bearing far out, the docked heading near the goal (see bearing_blend_m).
       const double blend = config_.bearing_blend_m > 0.0 ? std::clamp(1.0 - distance / config_.bearing_blend_m, 0.0, 1.0) : 1.0;
       const double heading_error = blend * out.error.yaw + (1.0 - blend) * out.bearing_error_rad;
-      const double wz = std::clamp(config_.angular_gain * heading_error, -config_.max_angular_radps,
-                                   config_.max_angular_radps);
+      double wz = std::clamp(config_.angular_gain * heading_error, -config_.max_angular_radps,
+                             config_.max_angular_radps);
+      if (std::abs(heading_error) > config_.yaw_tolerance_rad && std::abs(wz) < config_.min_angular_radps) {
+        wz = std::copysign(config_.min_angular_radps, heading_error);
+      }
       out.twist = {vx, vy, wz};
     }
   }

@@ -1,5 +1,9 @@
 #include "sim/simulated_swerve_drive.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace sim {
 
 SimulatedSwerveDrive::SimulatedSwerveDrive(const World& world, const std::string& robot) {
@@ -15,7 +19,30 @@ SimulatedSwerveDrive::SimulatedSwerveDrive(const World& world, const std::string
     if (steer_servo_[k] < 0) throw SceneError(world.label(), "actuator", "no steering servo '" + steer + "' in the robot model");
     if (drive_servo_[k] < 0) throw SceneError(world.label(), "actuator", "no drive servo '" + drive + "' in the robot model");
     drive_dof_[k] = world.model()->jnt_dofadr[drive_joint_[k]];
+    const std::string site = robot + "/wheel_" + m;
+    wheel_site_[k] = world.FindSite(site);
+    if (wheel_site_[k] < 0) throw SceneError(world.label(), "site", "no wheel site '" + site + "' in the robot model");
   }
+}
+
+std::array<Eigen::Vector2d, control::kSwerveModuleCount> SimulatedSwerveDrive::ModulePositions(const World& world,
+                                                                                               int base_site) const {
+  const Eigen::Isometry3d X_base_world = world.SitePose(base_site).inverse();
+  std::array<Eigen::Vector2d, control::kSwerveModuleCount> out;
+  for (int k = 0; k < control::kSwerveModuleCount; ++k) {
+    out[k] = (X_base_world * world.SitePosition(wheel_site_[k])).head<2>();
+  }
+  return out;
+}
+
+double SimulatedSwerveDrive::SteeringLimit(const World& world) const {
+  double limit = std::numeric_limits<double>::infinity();
+  const mjModel* m = world.model();
+  for (int j : steer_joint_) {
+    if (!m->jnt_limited[j]) continue;
+    limit = std::min({limit, std::abs(m->jnt_range[2 * j]), std::abs(m->jnt_range[2 * j + 1])});
+  }
+  return limit;
 }
 
 void SimulatedSwerveDrive::Command(World& world, const control::SwerveCommand& command) const {

@@ -158,6 +158,21 @@ TEST(MarkerDockingController, ErrorIsTheGoalInTheBaseFrameAndSpeedsAreLimited) {
   EXPECT_NEAR(out.twist.wz, config.max_angular_radps, 1e-12);
 }
 
+TEST(MarkerDockingController, SmallErrorsStillCommandTheMinimumSpeeds) {
+  const Eigen::Isometry3d ref = Planar(1.0, 0.0, 0.0);
+  MarkerDockingConfig config;
+  MarkerDockingController c(config, ref);
+  // 8 mm ahead and 0.4 deg turned: the proportional command (6.4 mm/s, 0.1 deg/s) is raised to the floors.
+  const auto out = c.Update(0.0, Planar(1.008, 0.0, 0.007), Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(std::hypot(out.twist.vx, out.twist.vy), config.min_linear_mps, 1e-12);
+  EXPECT_GT(out.twist.vx, 0.0);
+  EXPECT_NEAR(std::abs(out.twist.wz), config.min_angular_radps, 1e-12);
+  // Within the position tolerance the linear floor no longer applies.
+  MarkerDockingController c2(config, ref);
+  const auto near = c2.Update(0.0, Planar(1.002, 0.0, 0.0), Eigen::Isometry3d::Identity());
+  EXPECT_LT(std::hypot(near.twist.vx, near.twist.vy), config.min_linear_mps);
+}
+
 TEST(MarkerDockingController, InvalidConfigNamesTheField) {
   MarkerDockingConfig config;
   config.max_linear_mps = 0.0;

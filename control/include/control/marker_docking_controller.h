@@ -19,6 +19,11 @@ struct MarkerDockingConfig {
   double angular_gain = 0.8;          // 1/s
   double max_linear_mps = 0.25;       // the docking speed (the paper makes it a parameter)
   double max_angular_radps = 0.35;
+  // Floors of the commanded speeds while outside the tolerance: a proportional law's command shrinks with the error,
+  // and a 350 kg base on four scrubbing wheels stops answering commands of a few mm/s long before the tolerance is
+  // reached (the way deadband compensation works on real drives). 0: no floor.
+  double min_linear_mps = 0.01;
+  double min_angular_radps = 0.01;
   double position_tolerance_m = 0.005;  // docked when within both tolerances ...
   double yaw_tolerance_rad = 0.005;
   int settle_frames = 3;              // ... for this many consecutive frames (marker noise)

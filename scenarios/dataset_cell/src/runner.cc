@@ -1,5 +1,7 @@
 #include "scenarios/dataset_cell/runner.h"
 
+#include "scenarios/reporting/format.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -70,23 +72,6 @@ int ValidDepthCount(const cv::Mat& mask, const cv::Mat& depth) {
   return n;
 }
 
-std::string Base64(const std::vector<unsigned char>& in) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    const unsigned v = (in[i] << 16) | (in[i + 1] << 8) | in[i + 2];
-    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63]};
-  }
-  if (i + 1 == in.size()) {
-    const unsigned v = in[i] << 16;
-    out += {t[v >> 18], t[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == in.size()) {
-    const unsigned v = (in[i] << 16) | (in[i + 1] << 8);
-    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], '='};
-  }
-  return out;
-}
 
 // What a user looks at first: the image with the automatic mask outline and box (green) over the
 // exact ones (magenta), and the refined 3D box (yellow).
@@ -129,7 +114,7 @@ std::string Thumbnail(const cv::Mat& rgb, const cv::Mat& auto_mask, const cv::Ma
              cv::INTER_AREA);
   std::vector<unsigned char> png;
   cv::imencode(".png", crop, png);
-  return Base64(png);
+  return report_format::Base64(png);
 }
 
 }  // namespace

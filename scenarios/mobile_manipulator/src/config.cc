@@ -48,6 +48,50 @@ void ReadController(Fields k, control::MarkerDockingConfig* d) {
   d->timeout_s = k.Positive("timeout_s", d->timeout_s);
 }
 
+void ReadNavigation(const std::string& path, Fields& f, NavigationConfig* n) {
+  if (!f.Has("navigation")) return;
+  Fields k(path, "navigation", f.Node("navigation"),
+           {"map_resolution_m", "survey_start", "survey_spacing_m", "inscribed_radius_m", "inflation_radius_m",
+            "cruise_speed_mps", "particles", "laser_range_sigma_m", "laser_rate_hz", "control_rate_hz",
+            "start_clearance_m", "start_min_distance_m", "initial_error_m", "initial_error_deg", "predock_distance_m",
+            "predock_min_angle_deg", "predock_max_angle_deg", "timeout_s"});
+  n->survey.resolution_m = k.Positive("map_resolution_m", n->survey.resolution_m);
+  if (k.Has("survey_start")) {
+    const std::vector<double> p = NumberList(k, "survey_start", 1.0);
+    if (p.size() != 2) k.Fail("navigation.survey_start", "expected [x, y] in metres");
+    n->survey.start_x = p[0];
+    n->survey.start_y = p[1];
+  }
+  n->survey.viewpoint_spacing_m = k.Positive("survey_spacing_m", n->survey.viewpoint_spacing_m);
+  n->inflation.inscribed_radius_m = k.Positive("inscribed_radius_m", n->inflation.inscribed_radius_m);
+  n->inflation.inflation_radius_m = k.Positive("inflation_radius_m", n->inflation.inflation_radius_m);
+  if (n->inflation.inflation_radius_m < n->inflation.inscribed_radius_m) {
+    k.Fail("navigation.inflation_radius_m", "must be >= inscribed_radius_m");
+  }
+  n->follower.max_speed_mps = k.Positive("cruise_speed_mps", n->follower.max_speed_mps);
+  k.Optional("particles", &n->localization.num_particles);
+  if (n->localization.num_particles < 10) k.Fail("navigation.particles", "must be >= 10");
+  n->laser.range_sigma_m = k.NonNegative("laser_range_sigma_m", n->laser.range_sigma_m);
+  n->laser_rate_hz = k.Positive("laser_rate_hz", n->laser_rate_hz);
+  n->control_rate_hz = k.Positive("control_rate_hz", n->control_rate_hz);
+  n->start_clearance_m = k.Positive("start_clearance_m", n->start_clearance_m);
+  n->start_min_distance_m = k.NonNegative("start_min_distance_m", n->start_min_distance_m);
+  n->initial_error_m = k.NonNegative("initial_error_m", n->initial_error_m);
+  n->initial_error_rad = k.NonNegative("initial_error_deg", n->initial_error_rad / kDeg) * kDeg;
+  n->predock_distance_m = k.Positive("predock_distance_m", n->predock_distance_m);
+  k.Optional("predock_min_angle_deg", &n->predock_min_angle_rad);
+  if (k.Has("predock_min_angle_deg")) n->predock_min_angle_rad *= kDeg;
+  k.Optional("predock_max_angle_deg", &n->predock_max_angle_rad);
+  if (k.Has("predock_max_angle_deg")) n->predock_max_angle_rad *= kDeg;
+  if (std::abs(n->predock_min_angle_rad) > 80 * kDeg || std::abs(n->predock_max_angle_rad) > 80 * kDeg) {
+    k.Fail("navigation.predock_max_angle_deg", "the angles must lie within +-80");
+  }
+  if (n->predock_min_angle_rad > n->predock_max_angle_rad) {
+    k.Fail("navigation.predock_min_angle_deg", "must be <= predock_max_angle_deg");
+  }
+  n->timeout_s = k.Positive("timeout_s", n->timeout_s);
+}
+
 }  // namespace
 
 EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
@@ -63,6 +107,7 @@ EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
     }
   }
   const int n = static_cast<int>(cells.size());
+  if (n == 0 || seed < 1) throw std::logic_error("CellOfSeed: no envelope cells or seed < 1");
   const int k = (seed - 1) % n;
   EnvelopeCell cell;
   cell.attack_angle_rad = cells[k].first;
@@ -75,13 +120,21 @@ EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
 
 MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string& path) {
   MobileManipulatorScenarioConfig c;
-  yaml_detail::ScenarioFile file(path, "mobile_manipulator", {"task", "robot", "swerve", "docking", "envelope", "calibration"});
+  yaml_detail::ScenarioFile file(path, "mobile_manipulator",
+                                 {"task", "robot", "swerve", "docking", "envelope", "navigation", "calibration", "seeds",
+                                  "ci_seeds"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
 
   const std::string task = f.Required<std::string>("task");
-  if (task != "dock_envelope") f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope)");
-  c.task = MobileManipulatorScenarioConfig::Task::kDockEnvelope;
+  if (task == "dock_envelope") {
+    c.task = MobileManipulatorScenarioConfig::Task::kDockEnvelope;
+  } else if (task == "nav_dock") {
+    c.task = MobileManipulatorScenarioConfig::Task::kNavDock;
+  } else {
+    f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope, nav_dock)");
+  }
+  const bool envelope_task = c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope;
 
   if (f.Has("robot")) {
     Fields r(path, "robot", f.Node("robot"), {"model", "instance"});
@@ -136,7 +189,10 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
   }
 
   auto& e = c.envelope;
-  {
+  if (!envelope_task && f.Has("envelope")) f.Fail("envelope", "only for task dock_envelope");
+  if (envelope_task && f.Has("navigation")) f.Fail("navigation", "only for task nav_dock");
+  if (envelope_task) {
+    if (f.Has("seeds") || f.Has("ci_seeds")) f.Fail("seeds", "task dock_envelope runs one seed per envelope cell");
     if (!f.Has("envelope")) f.Fail("envelope", "required for task dock_envelope");
     Fields k(path, "envelope", f.Node("envelope"),
              {"attack_angles_deg", "distances_m", "ci_attack_angles_deg", "ci_distances_m", "reference_failure_angle_deg",
@@ -161,10 +217,13 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     e.reference_failure_distance_m = k.Positive("reference_failure_distance_m", e.reference_failure_distance_m);
     k.Optional("repeats", &e.repeats);
     if (e.repeats < 1) k.Fail("envelope.repeats", "must be >= 1");
+    // One seed per cell and repeat; the CI form runs the coarse grid once.
+    c.seeds = static_cast<int>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
+    c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
+  } else {
+    file.ReadSeeds(&c.seeds, &c.ci_seeds);
+    ReadNavigation(path, f, &c.navigation);
   }
-  // One seed per cell and repeat; the CI form runs the coarse grid once.
-  c.seeds = static_cast<int>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
-  c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
   c.criteria = yaml_detail::ReadCriteria(f, "criteria");
   CheckCriteriaMetrics(path, "criteria", c.criteria, MobileManipulatorMetrics());
   return c;

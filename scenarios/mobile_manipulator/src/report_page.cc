@@ -31,7 +31,8 @@ std::string EnvelopeSvg(const nlohmann::json& j) {
   }
   if (angles.empty()) return "<p>no completed runs</p>";
   const double cw = 64, ch = 40, left = 70, top = 30;
-  const double w = left + cw * angles.size() + 20, h = top + ch * distances.size() + 50;
+  // Wide enough for the title and axis label however few angles the grid has.
+  const double w = std::max(left + cw * angles.size() + 20, 620.0), h = top + ch * distances.size() + 50;
   std::ostringstream o;
   o << "<svg width=\"" << Px(w) << "\" height=\"" << Px(h) << "\" role=\"img\" aria-label=\"docking envelope\">";
   const double fail_angle = Num(j, "reference_failure_angle_deg"), fail_dist = Num(j, "reference_failure_distance_m");
@@ -75,8 +76,8 @@ std::string EnvelopeSvg(const nlohmann::json& j) {
       << "\" font-size=\"11\" text-anchor=\"middle\">" << FormatFixed(a, 0) << "&#176;</text>";
     ++col;
   }
-  o << "<text x=\"" << Px(left + cw * angles.size() / 2) << "\" y=\"" << Px(top + ch * distances.size() + 34)
-    << "\" font-size=\"12\" text-anchor=\"middle\">attack angle from the station's normal</text>";
+  o << "<text x=\"" << Px(left) << "\" y=\"" << Px(top + ch * distances.size() + 34)
+    << "\" font-size=\"12\">attack angle from the station's normal</text>";
   o << "<text x=\"" << Px(left) << "\" y=\"16\" font-size=\"12\">distance of the docking camera from the marker "
        "(dashed: where the reference fails)</text>";
   o << "</svg>";
@@ -123,6 +124,42 @@ std::string PathsSvg(const nlohmann::json& j) {
   return o.str();
 }
 
+// The recorded (planning) map with every run's planned path (dashed), driven path (blue arrived, red failed), start
+// (circle) and pre-docking goal (triangle), and the station.
+std::string NavigationMapSvg(const nlohmann::json& j) {
+  const auto& m = j.at("map");
+  const double res = Num(m, "resolution"), ox = m.at("origin")[0], oy = m.at("origin")[1];
+  const double w = Num(m, "width"), h = Num(m, "height");
+  const double scale = 900.0 / w;  // px per cell
+  auto X = [&](double x) { return (x - ox) / res * scale; };
+  auto Y = [&](double y) { return (h - (y - oy) / res) * scale; };
+  std::ostringstream o;
+  o << "<svg width=\"" << Px(w * scale) << "\" height=\"" << Px(h * scale) << "\" role=\"img\" aria-label=\"map\">"
+    << "<image width=\"" << Px(w * scale) << "\" height=\"" << Px(h * scale)
+    << "\" style=\"image-rendering:pixelated\" href=\"data:image/png;base64," << report_html::Str(m, "png_base64") << "\"/>";
+  for (const auto& s : j.at("seeds")) {
+    if (!s.contains("planned_path")) continue;
+    const bool ok = s.value("nav_success", false) && s.value("success", false);
+    const std::string colour = ok ? "#1f77b4" : "#c62828";
+    o << "<polyline fill=\"none\" stroke=\"#888\" stroke-dasharray=\"4 3\" stroke-width=\"1\" points=\"";
+    for (const auto& p : s["planned_path"]) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
+    o << "\"/><polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\" points=\"";
+    for (const auto& p : s["nav_path"]) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
+    o << "\"><title>seed " << s.value("seed", 0) << "</title></polyline>";
+    const auto& st = s["nav_start"];
+    o << "<circle cx=\"" << Px(X(st[0])) << "\" cy=\"" << Px(Y(st[1])) << "\" r=\"4\" fill=\"" << colour
+      << "\"><title>start of seed " << s.value("seed", 0) << "</title></circle>";
+    const auto& g = s["predock_goal"];
+    const double gx = X(g[0]), gy = Y(g[1]);
+    o << "<path d=\"M" << Px(gx) << "," << Px(gy - 5) << " L" << Px(gx - 4) << "," << Px(gy + 3) << " L" << Px(gx + 4) << ","
+      << Px(gy + 3) << " Z\" fill=\"#ff9800\"><title>pre-docking goal</title></path>";
+  }
+  const auto& marker = j.at("station").at("marker");
+  o << "<rect x=\"" << Px(X(marker[0]) - 4) << "\" y=\"" << Px(Y(marker[1]) - 4)
+    << "\" width=\"8\" height=\"8\" fill=\"#2e7d32\"><title>station marker</title></rect></svg>";
+  return o.str();
+}
+
 }  // namespace
 
 std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
@@ -139,23 +176,46 @@ std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
       << "</td>" << report_html::YesNoCell(c.passed, "pass", "FAIL") << "<td>" << EscapeXml(c.reference) << "</td></tr>";
   }
   o << "</table></section>";
-  o << "<section><h2>Docking envelope</h2><p>Each cell is one start: the docking camera at the distance from the "
-       "marker, on the ray at the attack angle from the station's normal, the robot facing the marker. The reference "
-       "(paper 002, Sec. 4) docks from almost any distance and fails only beyond 45&#176; closer than 60 cm, where the "
-       "marker leaves the camera's view. "
-    << EscapeXml(report_html::Str(j, "envelope_summary")) << "</p>" << EnvelopeSvg(j) << "</section>";
-  o << "<section><h2>Docking paths</h2>" << PathsSvg(j) << "</section>";
-  o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>attack (deg)</th><th>distance (m)</th>"
-       "<th>outcome</th><th>docked</th><th>position error (mm)</th><th>yaw error (deg)</th><th>time (s)</th></tr>";
-  for (const auto& s : j.at("seeds")) {
-    const bool completed = s.value("completed", false);
-    o << "<tr" << (completed && s.value("success", false) ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0)
-      << "</td><td class=\"num\">" << Fixed(Num(s, "attack_angle_deg"), 0) << "</td><td class=\"num\">"
-      << Fixed(Num(s, "distance_m"), 2) << "</td><td>"
-      << EscapeXml(completed ? s.value("outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
-      << "</td>" << report_html::YesNoCell(completed ? std::optional<bool>(s.value("success", false)) : std::nullopt)
-      << "<td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1) << "</td><td class=\"num\">"
-      << Fixed(Num(s, "yaw_error_deg"), 2) << "</td><td class=\"num\">" << Fixed(Num(s, "time_s"), 1) << "</td></tr>";
+  const bool navigation = report_html::Str(j, "task") == "nav_dock";
+  if (navigation) {
+    o << "<section><h2>Navigation</h2><p>The recorded map (a laser survey of the workshop; black occupied, grey unknown) "
+         "with each run's planned path (dashed), driven path (blue: navigated and docked, red: failed), start (circle) "
+         "and pre-docking goal (orange). The map files are in map/ (map_server format).</p>"
+      << NavigationMapSvg(j) << "</section>";
+    o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>navigation</th><th>time (s)</th>"
+         "<th>path (m)</th><th>AMCL error mean / max (m)</th><th>docking</th><th>docked</th><th>position error (mm)</th>"
+         "<th>yaw error (deg)</th></tr>";
+    for (const auto& s : j.at("seeds")) {
+      const bool completed = s.value("completed", false);
+      const bool ok = completed && s.value("nav_success", false) && s.value("success", false);
+      o << "<tr" << (ok ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0) << "</td><td>"
+        << EscapeXml(completed ? s.value("nav_outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
+        << "</td><td class=\"num\">" << Fixed(Num(s, "nav_time_s"), 1) << "</td><td class=\"num\">"
+        << Fixed(Num(s, "nav_path_length_m"), 1) << "</td><td class=\"num\">" << Fixed(Num(s, "localisation_error_mean_m"), 3)
+        << " / " << Fixed(Num(s, "localisation_error_max_m"), 3) << "</td><td>" << EscapeXml(s.value("outcome", std::string()))
+        << "</td>" << report_html::YesNoCell(completed ? std::optional<bool>(s.value("success", false)) : std::nullopt)
+        << "<td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1) << "</td><td class=\"num\">"
+        << Fixed(Num(s, "yaw_error_deg"), 2) << "</td></tr>";
+    }
+  } else {
+    o << "<section><h2>Docking envelope</h2><p>Each cell is one start: the docking camera at the distance from the "
+         "marker, on the ray at the attack angle from the station's normal, the robot facing the marker. The reference "
+         "(paper 002, Sec. 4) docks from almost any distance and fails only beyond 45&#176; closer than 60 cm, where the "
+         "marker leaves the camera's view. "
+      << EscapeXml(report_html::Str(j, "envelope_summary")) << "</p>" << EnvelopeSvg(j) << "</section>";
+    o << "<section><h2>Docking paths</h2>" << PathsSvg(j) << "</section>";
+    o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>attack (deg)</th><th>distance (m)</th>"
+         "<th>outcome</th><th>docked</th><th>position error (mm)</th><th>yaw error (deg)</th><th>time (s)</th></tr>";
+    for (const auto& s : j.at("seeds")) {
+      const bool completed = s.value("completed", false);
+      o << "<tr" << (completed && s.value("success", false) ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0)
+        << "</td><td class=\"num\">" << Fixed(Num(s, "attack_angle_deg"), 0) << "</td><td class=\"num\">"
+        << Fixed(Num(s, "distance_m"), 2) << "</td><td>"
+        << EscapeXml(completed ? s.value("outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
+        << "</td>" << report_html::YesNoCell(completed ? std::optional<bool>(s.value("success", false)) : std::nullopt)
+        << "<td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1) << "</td><td class=\"num\">"
+        << Fixed(Num(s, "yaw_error_deg"), 2) << "</td><td class=\"num\">" << Fixed(Num(s, "time_s"), 1) << "</td></tr>";
+    }
   }
   o << "</table></div></section>" << report_html::kPageEnd;
   return o.str();

@@ -4,18 +4,27 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <limits>
 #include <random>
 
 #include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
 
+#include "control/dijkstra_planner.h"
 #include "control/marker_docking_controller.h"
+#include "control/occupancy_grid_io.h"
+#include "control/path_follower.h"
 #include "control/swerve_kinematics.h"
+#include "control/swerve_odometry.h"
+#include "perception/laser_localization.h"
 #include "perception/aruco_marker_pose.h"
 #include "perception/stage_timer.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
 #include "scenarios/core/stream_seed.h"
+#include "sim/occupancy_map_recorder.h"
 #include "sim/offscreen_renderer.h"
+#include "sim/simulated_laser.h"
 #include "sim/simulated_swerve_drive.h"
 #include "sim/world.h"
 
@@ -58,7 +67,28 @@ struct MobileManipulatorRunner::Impl {
   // Contacts of the robot with anything but the floor: a collision.
   int Collisions() const { return world->ContactsAgainst(robot_geoms, floor); }
 
+  // Task nav_dock.
+  common::OccupancyGrid recorded_map, planning_map;
+  control::CostMap costmap;
+  std::vector<std::unique_ptr<sim::SimulatedLaser>> lasers;
+  std::vector<PlanarPose> X_base_laser;  // the lasers' mountings on the base (the robot's drawings)
+  std::vector<int> start_cells;          // costmap cells a seed may start on
+
   PlanarPose TrueBase() const { return PlanarOf(world->SitePose(base_site)); }
+
+  // The base pose that puts the docking camera at `distance` from the marker on the ray at `angle` from the marker's
+  // normal, looking at the marker.
+  PlanarPose FacingMarker(double angle, double distance) const {
+    const Eigen::Vector3d m = X_world_marker.translation();
+    Eigen::Vector2d normal = X_world_marker.linear().col(2).head<2>();
+    normal.normalize();
+    const Eigen::Vector2d ray = Eigen::Rotation2Dd(angle) * normal;
+    const Eigen::Vector2d cam = m.head<2>() + distance * ray;
+    const Eigen::Vector3d axis = X_base_camera_nominal.linear().col(2);  // optical axis in the base frame
+    const double yaw = std::atan2(-ray.y(), -ray.x()) - std::atan2(axis.y(), axis.x());
+    const Eigen::Vector2d base = cam - Eigen::Rotation2Dd(yaw) * X_base_camera_nominal.translation().head<2>();
+    return {base.x(), base.y(), common::WrapAngle(yaw)};
+  }
 
   // Places the robot at rest at `pose`, wheels straight, and lets it settle on its wheels.
   std::optional<std::string> Place(const PlanarPose& pose) {
@@ -117,7 +147,18 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(c.file, "docking.dictionary", e.what());
   }
-  I.kinematics = std::make_unique<control::SwerveKinematics>(c.swerve);
+  // The swerve kinematics from the robot's drawings: module positions and the steering range of the model (a module
+  // commanded past its end stop drags its wheel sideways).
+  world.Forward();
+  control::SwerveGeometry geometry = c.swerve;
+  geometry.module_positions_m = I.drive->ModulePositions(world, I.base_site);
+  // A little inside the end stop, so the servo never presses against it.
+  geometry.max_steer_angle_rad = I.drive->SteeringLimit(world) - 0.05;
+  try {
+    I.kinematics = std::make_unique<control::SwerveKinematics>(geometry);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(c.file, "robot", std::string("swerve geometry of the model: ") + e.what());
+  }
   I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.docking.width, c.docking.height);
   I.robot_geoms = world.GeomsOf(c.robot);
   I.floor = world.GroundPlanes();
@@ -139,7 +180,51 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
                         "marker " + std::to_string(c.docking.marker_id) + " (" + c.docking.dictionary +
                             ") not seen by " + c.docking.camera + " from the docked pose: " + seen.message);
   }
+  if (c.task == MobileManipulatorScenarioConfig::Task::kNavDock) PrepareNavigation();
 }
+
+void MobileManipulatorRunner::PrepareNavigation() {
+  const auto& c = config_;
+  const auto& n = c.navigation;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  // The recorded map: a laser survey without the robot (the mapping run's robot is not in its own map).
+  try {
+    sim::MapSurveyConfig laser_survey = n.survey;
+    I.recorded_map = sim::SurveyOccupancyMap(world, laser_survey, I.robot_geoms);
+    sim::MapSurveyConfig planning_survey = n.survey;
+    planning_survey.heights_m = n.planning_heights_m;
+    I.planning_map = sim::SurveyOccupancyMap(world, planning_survey, I.robot_geoms);
+  } catch (const sim::SceneError& e) {
+    throw ScenarioError(c.file, "navigation.survey_start", e.what());
+  }
+  I.costmap = control::InflateObstacles(I.planning_map, n.inflation);
+  for (const char* name : {"laser_front", "laser_rear"}) {
+    const std::string site = c.robot + "/" + name;
+    if (world.FindSite(site) < 0) throw ScenarioError(c.file, "robot", "no laser site '" + site + "' in the robot model");
+    I.lasers.push_back(std::make_unique<sim::SimulatedLaser>(world, site, I.robot_geoms, n.laser));
+  }
+  // Mountings from the model at rest (the robot stands docked after the constructor's check).
+  const Eigen::Isometry3d X_world_base = world.SitePose(I.base_site);
+  for (const auto& laser : I.lasers) I.X_base_laser.push_back(PlanarOf(X_world_base.inverse() * laser->Pose(world)));
+  // Start cells: known free, clear of mapped obstacles, away from the station.
+  const Eigen::Vector2d marker = I.X_world_marker.translation().head<2>();
+  for (int iy = 0; iy < I.costmap.height; iy += 4) {
+    for (int ix = 0; ix < I.costmap.width; ix += 4) {
+      if (I.recorded_map.At(ix, iy) != common::OccupancyGrid::kFree) continue;
+      if (I.costmap.DistanceAt(ix, iy) < n.start_clearance_m) continue;
+      const Eigen::Vector2d p(I.costmap.CenterX(ix), I.costmap.CenterY(iy));
+      if ((p - marker).norm() < n.start_min_distance_m) continue;
+      I.start_cells.push_back(iy * I.costmap.width + ix);
+    }
+  }
+  if (I.start_cells.empty()) {
+    throw ScenarioError(c.file, "navigation.start_clearance_m", "no free cell of the map is that clear of obstacles");
+  }
+}
+
+const common::OccupancyGrid& MobileManipulatorRunner::recorded_map() const { return impl_->recorded_map; }
+const common::OccupancyGrid& MobileManipulatorRunner::planning_map() const { return impl_->planning_map; }
 
 MobileManipulatorRunner::~MobileManipulatorRunner() = default;
 
@@ -156,7 +241,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   sim::World& world = *I.world;
   MobileManipulatorSeedResult res;
   res.record.seed = seed;
-  res.cell = c.CellOfSeed(seed);
+  if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) res.cell = c.CellOfSeed(seed);
   res.docked_pose = I.docked;
   perception::StageTimer timer;
   auto fail = [&](const std::string& why) {
@@ -180,24 +265,29 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   const Eigen::Isometry3d X_base_marker_ref = X_base_camera_stated * reference.X_camera_marker;
   const PlanarPose docked_truth = I.TrueBase();  // where the robot stood when the reference was recorded
 
-  // 2. The start of this seed's cell: the docking camera at `distance` from the marker, on the ray at the attack angle
-  // from the marker's normal, the robot turned so that the camera looks at the marker.
-  const Eigen::Vector3d m = I.X_world_marker.translation();
-  Eigen::Vector2d normal = I.X_world_marker.linear().col(2).head<2>();
-  normal.normalize();
-  const double a = res.cell.attack_angle_rad;
-  const Eigen::Vector2d ray(std::cos(a) * normal.x() - std::sin(a) * normal.y(),
-                            std::sin(a) * normal.x() + std::cos(a) * normal.y());
-  const Eigen::Vector2d cam = m.head<2>() + res.cell.distance_m * ray;
-  const Eigen::Vector3d axis = I.X_base_camera_nominal.linear().col(2);  // optical axis in the base frame
-  const double yaw = std::atan2(-ray.y(), -ray.x()) - std::atan2(axis.y(), axis.x());
-  const Eigen::Vector2d offset = I.X_base_camera_nominal.translation().head<2>();
-  const Eigen::Vector2d base = cam - Eigen::Rotation2Dd(yaw) * offset;
-  res.start = {base.x(), base.y(), common::WrapAngle(yaw)};
-  if (auto bad = I.Place(res.start)) return fail(*bad);
-  // A start inside the scene's furniture would explode rather than dock: the cell is not a valid start here.
-  if (I.Collisions() > 0) {
-    return fail("the start pose collides with the scene (" + std::to_string(I.Collisions()) + " contacts)");
+  if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+    // 2. The start of this seed's cell: the docking camera at `distance` from the marker, on the ray at the attack
+    // angle from the marker's normal, the robot turned so that the camera looks at the marker.
+    res.start = I.FacingMarker(res.cell.attack_angle_rad, res.cell.distance_m);
+    if (auto bad = I.Place(res.start)) return fail(*bad);
+    // A start inside the scene's furniture would explode rather than dock: the cell is not a valid start here.
+    if (I.Collisions() > 0) {
+      return fail("the start pose collides with the scene (" + std::to_string(I.Collisions()) + " contacts)");
+    }
+  } else {
+    // 2. Navigate from a start anywhere in the workshop to the pre-docking pose.
+    if (auto bad = Navigate(seed, &res, &timer)) return fail(*bad);
+    if (!res.nav_success) {
+      FinishNavigationMetrics(&res);
+      res.outcome = res.report.value("nav_outcome", std::string("navigation failed"));
+      res.record.metrics["dock_success"] = 0.0;
+      res.record.metrics["nav_dock_success"] = 0.0;
+      for (const auto& [stage, st] : timer.Stats()) res.record.timings.push_back({stage, st.count, st.mean_ms, st.p95_ms, st.max_ms});
+      res.record.completed = true;
+      res.record.sim_duration_s = world.time();
+      res.record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      return res;
+    }
   }
 
   // 3. The closed loop at the camera's rate.
@@ -237,6 +327,9 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
       perception::StageTimer::ScopedStage s(&timer, "control");
       out = law.Update(t, X_camera_marker, X_base_camera_stated);
     }
+    spdlog::debug("docking t {:.2f} error ({:.4f}, {:.4f}, {:.3f} deg) bearing {:.2f} deg twist ({:.4f}, {:.4f}, {:.4f})", t,
+                  out.error.x, out.error.y, common::RadToDeg(out.error.yaw), common::RadToDeg(out.bearing_error_rad),
+                  out.twist.vx, out.twist.vy, out.twist.wz);
     if (hook) {
       DockingFrameView v;
       v.t = t;
@@ -249,6 +342,14 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     if (out.state != control::MarkerDockingController::State::kDocking) break;
     const control::SwerveInverseResult cmd = I.kinematics->InverseRateLimited(out.twist, commanded, frame_dt);
     for (int k = 0; k < control::kSwerveModuleCount; ++k) commanded[k] = cmd.command.modules[k].steer_angle_rad;
+    if (spdlog::should_log(spdlog::level::debug)) {
+      const auto measured = I.drive->Measured(world);
+      spdlog::debug("docking t {:.2f} alignment {:.2f} steer cmd/meas {:.1f}/{:.1f} {:.1f}/{:.1f} {:.1f}/{:.1f} {:.1f}/{:.1f} deg",
+                    t, cmd.alignment_scale, common::RadToDeg(commanded[0]), common::RadToDeg(measured[0].steer_angle_rad),
+                    common::RadToDeg(commanded[1]), common::RadToDeg(measured[1].steer_angle_rad),
+                    common::RadToDeg(commanded[2]), common::RadToDeg(measured[2].steer_angle_rad),
+                    common::RadToDeg(commanded[3]), common::RadToDeg(measured[3].steer_angle_rad));
+    }
     I.drive->Command(world, cmd.command);
     perception::StageTimer::ScopedStage s(&timer, "physics");
     for (int i = 0; i < steps_per_frame; ++i) {
@@ -279,10 +380,15 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   M["dock_lateral_error_m"] = e.y;
   M["dock_yaw_error_deg"] = common::RadToDeg(std::abs(e.yaw));
   M["dock_time_s"] = res.t.empty() ? 0.0 : res.t.back();
-  M["attack_angle_deg"] = common::RadToDeg(res.cell.attack_angle_rad);
-  M["start_distance_m"] = res.cell.distance_m;
-  M["in_reference_failure_region"] = res.cell.in_reference_failure_region ? 1.0 : 0.0;
-  M["failure_outside_reference_region"] = (!res.success && !res.cell.in_reference_failure_region) ? 1.0 : 0.0;
+  if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+    M["attack_angle_deg"] = common::RadToDeg(res.cell.attack_angle_rad);
+    M["start_distance_m"] = res.cell.distance_m;
+    M["in_reference_failure_region"] = res.cell.in_reference_failure_region ? 1.0 : 0.0;
+    M["failure_outside_reference_region"] = (!res.success && !res.cell.in_reference_failure_region) ? 1.0 : 0.0;
+  } else {
+    FinishNavigationMetrics(&res);
+    M["nav_dock_success"] = res.nav_success && res.success ? 1.0 : 0.0;
+  }
   double path = 0.0;
   for (size_t i = 1; i < res.truth.size(); ++i) {
     path += std::hypot(res.truth[i].x - res.truth[i - 1].x, res.truth[i].y - res.truth[i - 1].y);
@@ -304,7 +410,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   res.record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json path_json = nlohmann::json::array();
   for (size_t i = 0; i < res.truth.size(); i += 2) path_json.push_back({res.truth[i].x, res.truth[i].y, res.truth[i].yaw});
-  res.report = {{"seed", seed},
+  res.report.update(nlohmann::json{{"seed", seed},
                 {"completed", true},
                 {"attack_angle_deg", common::RadToDeg(res.cell.attack_angle_rad)},
                 {"distance_m", res.cell.distance_m},
@@ -317,8 +423,166 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
                 {"time_s", M["dock_time_s"]},
                 {"start", {res.start.x, res.start.y, res.start.yaw}},
                 {"final", {res.final_pose.x, res.final_pose.y, res.final_pose.yaw}},
-                {"path", path_json}};
+                {"path", path_json}});
+  if (c.task != MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+    for (const char* k : {"attack_angle_deg", "distance_m", "repeat", "in_reference_failure_region"}) res.report.erase(k);
+  }
   return res;
+}
+
+std::optional<std::string> MobileManipulatorRunner::Navigate(int seed, MobileManipulatorSeedResult* res,
+                                                             perception::StageTimer* timer) {
+  const auto& c = config_;
+  const auto& n = c.navigation;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  std::mt19937_64 rng(StreamSeed(seed, 0, 11));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> normal(0.0, 1.0);
+
+  // Start: a clear cell of the map, any heading. Goal: the pre-docking pose on a ray from the station.
+  const int cell = I.start_cells[static_cast<size_t>(u01(rng) * I.start_cells.size()) % I.start_cells.size()];
+  res->start = {I.costmap.CenterX(cell % I.costmap.width), I.costmap.CenterY(cell / I.costmap.width),
+                common::WrapAngle(2.0 * M_PI * u01(rng))};
+  const double angle = n.predock_min_angle_rad + (n.predock_max_angle_rad - n.predock_min_angle_rad) * u01(rng);
+  res->predock_goal = I.FacingMarker(angle, n.predock_distance_m);
+  if (auto bad = I.Place(res->start)) return bad;
+  if (I.Collisions() > 0) return "the start pose collides with the scene";
+
+  // What the operator tells AMCL, and the wheel odometry that moves it.
+  const PlanarPose truth0 = I.TrueBase();
+  const PlanarPose told{truth0.x + n.initial_error_m * normal(rng), truth0.y + n.initial_error_m * normal(rng),
+                        common::WrapAngle(truth0.yaw + n.initial_error_rad * normal(rng))};
+  perception::LaserLocalizationConfig lc = n.localization;
+  lc.seed = StreamSeed(seed, 0, 12);
+  perception::LaserLocalizer amcl(I.recorded_map, lc);
+  amcl.InitializeGaussian(told, Eigen::Vector3d(std::max(n.initial_error_m, 0.05), std::max(n.initial_error_m, 0.05),
+                                                std::max(n.initial_error_rad, 0.02)));
+  control::SwerveOdometry odometry(*I.kinematics);
+  odometry.Reset();
+  std::mt19937_64 laser_rng(StreamSeed(seed, 0, 13));
+
+  control::DijkstraPlanner planner(n.planner);
+  control::PathFollower follower(n.follower);
+  {
+    const PlanarPose est = amcl.Estimate().pose;
+    const control::PlanResult plan =
+        planner.Plan(I.costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(res->predock_goal.x, res->predock_goal.y));
+    if (!plan.ok()) {
+      res->report["nav_outcome"] = "no path: " + control::StatusName(plan.status);
+      return std::nullopt;
+    }
+    res->planned_path = plan.path;
+    res->record.metrics["nav_planned_length_m"] = plan.length_m;
+    follower.SetPath(plan.path, res->predock_goal.yaw);
+  }
+
+  const double dt = 1.0 / n.control_rate_hz;
+  const int steps = std::max(1, static_cast<int>(std::lround(dt / world.timestep())));
+  const int laser_every = std::max(1, static_cast<int>(std::lround(n.control_rate_hz / n.laser_rate_hz)));
+  std::array<double, control::kSwerveModuleCount> commanded{};
+  const double t0 = world.time();
+  PlanarPose last_odom = odometry.pose();
+  double closest = std::numeric_limits<double>::infinity();
+  int collisions = 0;
+  for (int k = 0;; ++k) {
+    const double t = world.time() - t0;
+    if (t > n.timeout_s) {
+      res->report["nav_outcome"] = "navigation timeout";
+      break;
+    }
+    // Localise: odometry every tick, the lasers at their rate.
+    {
+      perception::StageTimer::ScopedStage s(timer, "localisation");
+      odometry.Update(I.drive->Measured(world), k == 0 ? 0.0 : dt);
+      amcl.Predict(perception::RelativePlanar(last_odom, odometry.pose()));
+      last_odom = odometry.pose();
+    }
+    if (k % laser_every == 0) {
+      std::vector<perception::LaserScan> scans;
+      {
+        perception::StageTimer::ScopedStage s(timer, "laser_scan");
+        for (const auto& laser : I.lasers) scans.push_back(laser->Scan(world, &laser_rng));
+      }
+      perception::StageTimer::ScopedStage s(timer, "localisation");
+      std::vector<perception::MountedScan> mounted;
+      for (size_t i = 0; i < scans.size(); ++i) mounted.push_back({&scans[i], I.X_base_laser[i]});
+      amcl.Correct(mounted);
+    }
+    const PlanarPose est = amcl.Estimate().pose;
+    const PlanarPose truth = I.TrueBase();
+    res->nav_truth.push_back(truth);
+    res->nav_estimate.push_back(est);
+    {
+      const int ix = I.costmap.CellX(truth.x), iy = I.costmap.CellY(truth.y);
+      if (I.costmap.Contains(ix, iy)) closest = std::min(closest, static_cast<double>(I.costmap.DistanceAt(ix, iy)));
+    }
+    if (I.Collisions() > 0) ++collisions;
+    control::PathFollowerOutput out;
+    {
+      perception::StageTimer::ScopedStage s(timer, "navigation");
+      out = follower.Update(est, {}, dt);
+    }
+    if (out.status == control::PathFollowerOutput::Status::kArrived) {
+      res->nav_success = true;
+      res->report["nav_outcome"] = "arrived";
+      break;
+    }
+    if (out.status == control::PathFollowerOutput::Status::kBlocked) {
+      res->report["nav_outcome"] = "blocked";
+      break;
+    }
+    const control::SwerveInverseResult cmd = I.kinematics->InverseRateLimited(out.twist, commanded, dt);
+    for (int m = 0; m < control::kSwerveModuleCount; ++m) commanded[m] = cmd.command.modules[m].steer_angle_rad;
+    I.drive->Command(world, cmd.command);
+    perception::StageTimer::ScopedStage s(timer, "physics");
+    for (int i = 0; i < steps; ++i) {
+      if (auto bad = world.Step()) return "physics: " + *bad;
+    }
+  }
+  // Stop before docking takes over.
+  control::SwerveCommand stop;
+  for (int m = 0; m < control::kSwerveModuleCount; ++m) stop.modules[m].steer_angle_rad = commanded[m];
+  I.drive->Command(world, stop);
+  for (int i = 0; i < 100; ++i) {
+    if (auto bad = world.Step()) return "physics: " + *bad;
+  }
+  auto& M = res->record.metrics;
+  M["nav_time_s"] = world.time() - t0;
+  M["closest_obstacle_distance_m"] = closest;
+  M["nav_collision_frames"] = collisions;
+  return std::nullopt;
+}
+
+void MobileManipulatorRunner::FinishNavigationMetrics(MobileManipulatorSeedResult* res) const {
+  auto& M = res->record.metrics;
+  M["nav_success"] = res->nav_success ? 1.0 : 0.0;
+  double path = 0.0, err_sum = 0.0, err_max = 0.0;
+  for (size_t i = 0; i < res->nav_truth.size(); ++i) {
+    if (i > 0) path += std::hypot(res->nav_truth[i].x - res->nav_truth[i - 1].x, res->nav_truth[i].y - res->nav_truth[i - 1].y);
+    const double e = std::hypot(res->nav_truth[i].x - res->nav_estimate[i].x, res->nav_truth[i].y - res->nav_estimate[i].y);
+    err_sum += e;
+    err_max = std::max(err_max, e);
+  }
+  M["nav_path_length_m"] = path;
+  M["localisation_error_mean_m"] = res->nav_truth.empty() ? NAN : err_sum / res->nav_truth.size();
+  M["localisation_error_max_m"] = err_max;
+  if (!res->nav_truth.empty()) {
+    const PlanarPose& last = res->nav_truth.back();
+    M["arrival_position_error_m"] = std::hypot(last.x - res->predock_goal.x, last.y - res->predock_goal.y);
+    M["arrival_yaw_error_deg"] = common::RadToDeg(std::abs(common::AngleDiff(last.yaw, res->predock_goal.yaw)));
+  }
+  nlohmann::json truth = nlohmann::json::array(), planned = nlohmann::json::array();
+  for (size_t i = 0; i < res->nav_truth.size(); i += 5) truth.push_back({res->nav_truth[i].x, res->nav_truth[i].y});
+  for (const auto& p : res->planned_path) planned.push_back({p.x(), p.y()});
+  res->report["nav_path"] = truth;
+  res->report["planned_path"] = planned;
+  res->report["nav_start"] = {res->start.x, res->start.y, res->start.yaw};
+  res->report["predock_goal"] = {res->predock_goal.x, res->predock_goal.y, res->predock_goal.yaw};
+  res->report["nav_success"] = res->nav_success;
+  for (const char* k : {"nav_time_s", "nav_path_length_m", "localisation_error_mean_m", "localisation_error_max_m"}) {
+    if (M.count(k)) res->report[k] = M.at(k);
+  }
 }
 
 }  // namespace scenarios

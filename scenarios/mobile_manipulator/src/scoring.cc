@@ -35,6 +35,19 @@ const MetricCatalogue& MobileManipulatorMetrics() {
     c.Add({"marker_seen_share", "1", Pooling::kMean, "share of docking frames in which the marker was found"});
     c.Add({"reference_pose_offset_m", "m", Pooling::kMax,
            "how far from the docked pose site the robot settled when the reference was recorded"});
+    c.Add({"nav_success", "1", Pooling::kRate, "navigation reached the pre-docking pose (the path follower arrived)"});
+    c.Add({"nav_dock_success", "1", Pooling::kRate, "navigation arrived and docking succeeded: the whole operation"});
+    c.Add({"nav_time_s", "s", Pooling::kMean, "time from the start to arrival at the pre-docking pose"});
+    c.Add({"nav_path_length_m", "m", Pooling::kMean, "length of the path the base drove while navigating"});
+    c.Add({"nav_planned_length_m", "m", Pooling::kMean, "length of the global planner's path"});
+    c.Add({"closest_obstacle_distance_m", "m", Pooling::kMean,
+           "closest approach of the base's centre to a mapped obstacle cell while navigating"});
+    c.Add({"nav_collision_frames", "count", Pooling::kSum, "navigation ticks in which the robot touched the scene"});
+    c.Add({"localisation_error_mean_m", "m", Pooling::kMean, "mean distance of AMCL's estimate from the true base"});
+    c.Add({"localisation_error_max_m", "m", Pooling::kMax, "largest distance of AMCL's estimate from the true base"});
+    c.Add({"arrival_position_error_m", "m", Pooling::kMean, "true base to the pre-docking goal at arrival"});
+    c.Add({"arrival_yaw_error_deg", "deg", Pooling::kMean, "true heading against the pre-docking goal's at arrival"});
+    c.Add({"closest_obstacle_distance_min_m", "m", P, "closest approach to a mapped obstacle over every run"});
     c.Add({"dock_success_rate_outside_reference_region", "1", P,
            "docked runs / runs whose cell lies outside the reference's failure region"});
     c.Add({"dock_success_rate_in_reference_region", "1", P, "docked runs / runs inside the reference's failure region"});
@@ -46,12 +59,13 @@ const MetricCatalogue& MobileManipulatorMetrics() {
   return k;
 }
 
-std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<const MobileManipulatorSeedResult*>& seeds) {
+std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<const MobileManipulatorSeedResult*>& seeds,
+                                                           bool envelope) {
   int outside = 0, outside_ok = 0, inside = 0, inside_ok = 0, ok = 0;
   double pos_max = NAN, yaw_max = NAN, pos_sum = 0.0;
   for (const auto* s : seeds) {
     const auto& m = s->record.metrics;
-    const bool success = m.at("dock_success") > 0.5;
+    const bool success = m.count("dock_success") && m.at("dock_success") > 0.5;
     if (s->cell.in_reference_failure_region) {
       ++inside;
       inside_ok += success;
@@ -59,17 +73,29 @@ std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<con
       ++outside;
       outside_ok += success;
     }
-    if (!success) continue;
+    if (!success || !m.count("dock_position_error_m")) continue;
     ++ok;
     pos_sum += m.at("dock_position_error_m");
     pos_max = std::isnan(pos_max) ? m.at("dock_position_error_m") : std::max(pos_max, m.at("dock_position_error_m"));
     yaw_max = std::isnan(yaw_max) ? m.at("dock_yaw_error_deg") : std::max(yaw_max, m.at("dock_yaw_error_deg"));
   }
-  return {{"dock_success_rate_outside_reference_region", outside ? static_cast<double>(outside_ok) / outside : NAN},
-          {"dock_success_rate_in_reference_region", inside ? static_cast<double>(inside_ok) / inside : NAN},
-          {"dock_position_error_max_m", pos_max},
-          {"dock_yaw_error_max_deg", yaw_max},
-          {"dock_position_error_docked_mean_m", ok ? pos_sum / ok : NAN}};
+  std::map<std::string, double> pooled = {{"dock_position_error_max_m", pos_max},
+                                          {"dock_yaw_error_max_deg", yaw_max},
+                                          {"dock_position_error_docked_mean_m", ok ? pos_sum / ok : NAN}};
+  if (envelope) {
+    pooled["dock_success_rate_outside_reference_region"] = outside ? static_cast<double>(outside_ok) / outside : NAN;
+    pooled["dock_success_rate_in_reference_region"] = inside ? static_cast<double>(inside_ok) / inside : NAN;
+  } else {
+    double closest = NAN;
+    for (const auto* s : seeds) {
+      const auto it = s->record.metrics.find("closest_obstacle_distance_m");
+      if (it != s->record.metrics.end() && std::isfinite(it->second)) {
+        closest = std::isnan(closest) ? it->second : std::min(closest, it->second);
+      }
+    }
+    pooled["closest_obstacle_distance_min_m"] = closest;
+  }
+  return pooled;
 }
 
 }  // namespace scenarios

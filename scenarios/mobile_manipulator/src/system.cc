@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "control/occupancy_grid_io.h"
 #include "scenarios/mobile_manipulator/config.h"
 #include "scenarios/mobile_manipulator/report_page.h"
 #include "scenarios/mobile_manipulator/runner.h"
@@ -62,20 +63,37 @@ class MobileManipulatorScenario : public Scenario {
     fs::create_directories(seed.staging / "trajectories");
     WriteTumTrajectory((seed.staging / "trajectories" / ("seed" + std::to_string(seed.seed) + "_truth.tum")).string(),
                        r->t, r->truth);
+    if (!r->nav_truth.empty()) {
+      std::vector<double> t;
+      const double dt = 1.0 / config_.navigation.control_rate_hz;
+      for (size_t i = 0; i < r->nav_truth.size(); ++i) t.push_back(i * dt);
+      const std::string base = (seed.staging / "trajectories" / ("seed" + std::to_string(seed.seed))).string();
+      WriteTumTrajectory(base + "_navigation_truth.tum", t, r->nav_truth);
+      WriteTumTrajectory(base + "_navigation_amcl.tum", t, r->nav_estimate);
+    }
     return r;
   }
 
   std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
-    return PoolMobileManipulatorMetrics(Ours(completed));
+    return PoolMobileManipulatorMetrics(Ours(completed),
+                                        config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope);
   }
 
   std::string SeedHeadline(const SeedResult& result) const override {
     const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(&result);
     if (!r) return "";
     const auto& m = r->record.metrics;
-    return fmt::format("attack {:+.0f} deg at {:.2f} m: {} ({}), error {:.1f} mm {:.2f} deg in {:.1f} s",
-                       m.at("attack_angle_deg"), m.at("start_distance_m"), r->success ? "docked" : "FAILED",
-                       r->outcome, 1000 * m.at("dock_position_error_m"), m.at("dock_yaw_error_deg"), m.at("dock_time_s"));
+    auto metric = [&](const char* k) { return m.count(k) ? m.at(k) : NAN; };
+    const std::string dock =
+        fmt::format("{} ({}), error {:.1f} mm {:.2f} deg", r->success ? "docked" : "FAILED", r->outcome,
+                    1000 * metric("dock_position_error_m"), metric("dock_yaw_error_deg"));
+    if (config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+      return fmt::format("attack {:+.0f} deg at {:.2f} m: {} in {:.1f} s", metric("attack_angle_deg"),
+                         metric("start_distance_m"), dock, metric("dock_time_s"));
+    }
+    return fmt::format("navigation {} in {:.1f} s over {:.1f} m (AMCL error mean {:.3f} max {:.3f} m), then {}",
+                       r->nav_success ? "arrived" : "FAILED", metric("nav_time_s"), metric("nav_path_length_m"),
+                       metric("localisation_error_mean_m"), metric("localisation_error_max_m"), dock);
   }
 
   void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
@@ -119,6 +137,30 @@ class MobileManipulatorScenario : public Scenario {
       text += ".";
     }
     j["envelope_summary"] = text;
+    if (runner_ && config_.task == MobileManipulatorScenarioConfig::Task::kNavDock) {
+      // The recorded map and the planning map, as map_server files (ROS tools read them unchanged).
+      fs::create_directories(out.Path("map"));
+      control::WriteOccupancyGrid(runner_->recorded_map(), out.Path("map/recorded_map.yaml").string());
+      control::WriteOccupancyGrid(runner_->planning_map(), out.Path("map/planning_map.yaml").string());
+      const auto& g = runner_->planning_map();
+      // The map as a picture for the page: free white, occupied black, unknown grey, +y up.
+      cv::Mat img(g.height, g.width, CV_8UC1);
+      for (int iy = 0; iy < g.height; ++iy) {
+        for (int ix = 0; ix < g.width; ++ix) {
+          const int8_t v = g.At(ix, iy);
+          img.at<uint8_t>(g.height - 1 - iy, ix) =
+              v == common::OccupancyGrid::kOccupied ? 40 : (v == common::OccupancyGrid::kFree ? 255 : 200);
+        }
+      }
+      std::vector<unsigned char> png;
+      cv::imencode(".png", img, png);
+      j["map"] = {{"file", "map/planning_map.yaml"}, {"width", g.width}, {"height", g.height},
+                  {"resolution", g.resolution}, {"origin", {g.origin_x, g.origin_y}},
+                  {"png_base64", report_format::Base64(png)}};
+      j["task"] = "nav_dock";
+    } else {
+      j["task"] = "dock_envelope";
+    }
     out.WriteFile("aimm.json", j.dump(1));
     WriteMobileManipulatorReportHtml(out.Path("report.html").string(), j);
   }

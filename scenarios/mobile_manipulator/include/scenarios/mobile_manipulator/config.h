@@ -9,11 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "control/dijkstra_planner.h"
 #include "control/marker_docking_controller.h"
+#include "control/occupancy_grid_io.h"
+#include "control/path_follower.h"
 #include "control/swerve_kinematics.h"
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/stated_calibration.h"
 #include "scenarios/core/yaml_fields.h"
+#include "perception/laser_localization.h"
+#include "sim/occupancy_map_recorder.h"
+#include "sim/simulated_laser.h"
 
 namespace scenarios {
 
@@ -55,8 +61,37 @@ struct EnvelopeCell {
   bool in_reference_failure_region = false;
 };
 
+// Navigation and docking (paper 002, Sec. 2.1.1 and 4: "forty tests of navigation and accurate docking ... from
+// different starting positions and with target positions in different orientation configurations"): the recorded
+// map from a laser survey, AMCL on the two safety lasers with swerve wheel odometry, Dijkstra on the inflated map, the
+// path follower to a pre-docking pose in front of the station, then the docking law. Per seed: a start anywhere in
+// the free workshop, and the pre-docking pose on a ray at an angle from the station's normal.
+struct NavigationConfig {
+  sim::MapSurveyConfig survey;  // the recorded map (heights: what the lasers see)
+  std::vector<double> planning_heights_m = {0.05, 0.2, 0.5, 1.0, 1.5};  // the planning map adds what 3D sensors see
+  control::InflationConfig inflation;
+  control::DijkstraPlannerConfig planner;
+  control::PathFollowerConfig follower;
+  perception::LaserLocalizationConfig localization;
+  sim::LaserConfig laser;
+  double laser_rate_hz = 10.0;
+  double control_rate_hz = 20.0;
+  // Start: uniformly over cells at least this far from mapped obstacles and this far from the station.
+  double start_clearance_m = 0.9;
+  double start_min_distance_m = 5.0;
+  // What the operator tells AMCL at the start (the true pose plus this much error, drawn per seed).
+  double initial_error_m = 0.2;
+  double initial_error_rad = 5.0 * 3.14159265358979323846 / 180.0;
+  // Pre-docking pose: the docking camera at this distance from the marker, on a ray at an angle from the station's
+  // normal drawn in [min, max] (counter-clockwise positive), facing the marker.
+  double predock_distance_m = 1.2;
+  double predock_min_angle_rad = -30.0 * 3.14159265358979323846 / 180.0;
+  double predock_max_angle_rad = 30.0 * 3.14159265358979323846 / 180.0;
+  double timeout_s = 120.0;
+};
+
 struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
-  enum class Task { kDockEnvelope };
+  enum class Task { kDockEnvelope, kNavDock };
   Task task = Task::kDockEnvelope;
   std::string robot_model = "aimm";  // models/robots/<model>.xml
   std::string robot = "aimm";        // its instance name in the scene
@@ -64,7 +99,8 @@ struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
   double timestep_s = 0.002;  // the scene's; read back from the model
   control::SwerveGeometry swerve;
   DockingTaskConfig docking;
-  EnvelopeConfig envelope;
+  EnvelopeConfig envelope;  // task dock_envelope
+  NavigationConfig navigation;  // task nav_dock
   CalibrationErrorConfig calibration_error;  // of the docking camera (it cancels: the reference is recorded with it)
   std::vector<CriterionConfig> criteria;
 

@@ -7,18 +7,24 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "common/occupancy_grid.h"
 #include "common/planar_pose.h"
 #include "scenarios/core/scenario_system.h"
 #include "scenarios/mobile_manipulator/config.h"
 
 namespace sim {
 class GlContext;
+}
+namespace perception {
+class StageTimer;
 }
 
 namespace scenarios {
@@ -42,6 +48,11 @@ class MobileManipulatorSeedResult : public SeedResult {
   std::vector<common::PlanarPose> truth;  // base pose per camera frame
   std::vector<bool> marker_seen;
   common::PlanarPose start, final_pose, docked_pose;
+  // Task nav_dock: the pre-docking goal, the planned path, and per control tick the truth and AMCL's estimate.
+  common::PlanarPose predock_goal;
+  std::vector<Eigen::Vector2d> planned_path;
+  std::vector<common::PlanarPose> nav_truth, nav_estimate;
+  bool nav_success = false;
   nlohmann::json report;  // per-seed block of the report page
 };
 
@@ -52,10 +63,17 @@ class MobileManipulatorRunner {
   MobileManipulatorRunner(const MobileManipulatorScenarioConfig& config, sim::GlContext& gl);
   ~MobileManipulatorRunner();
   MobileManipulatorSeedResult RunSeed(int seed, const DockingFrameHook& hook = {});
-  // The workshop's footprint rectangles (x0, y0, x1, y1) of the scene's geoms near the station, for the report.
+  // Where the station is (marker, docked pose), for the report; with task nav_dock also the recorded map.
   nlohmann::json SceneOutline() const;
+  // Task nav_dock: the recorded map (what the lasers saw in the survey) and the planning map; empty otherwise.
+  const common::OccupancyGrid& recorded_map() const;
+  const common::OccupancyGrid& planning_map() const;
 
  private:
+  void PrepareNavigation();
+  // Drives from the seed's start to its pre-docking pose (res->nav_success); an error string for an aborted run.
+  std::optional<std::string> Navigate(int seed, MobileManipulatorSeedResult* res, perception::StageTimer* timer);
+  void FinishNavigationMetrics(MobileManipulatorSeedResult* res) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
   const MobileManipulatorScenarioConfig& config_;

@@ -16,7 +16,9 @@ class MobileManipulatorSeedResult;
 
 const MetricCatalogue& MobileManipulatorMetrics();
 
-// The kPooled metrics from the completed seeds.
-std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<const MobileManipulatorSeedResult*>& seeds);
+// The kPooled metrics from the completed seeds; `envelope`: of the docking envelope (the rates inside and outside the
+// reference's failure region), else of navigation (the closest approach over all runs).
+std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<const MobileManipulatorSeedResult*>& seeds,
+                                                           bool envelope);
 
 }  // namespace scenarios

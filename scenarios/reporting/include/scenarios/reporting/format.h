@@ -21,6 +21,8 @@ using scenarios::WriteFileAtomically;
 // For tables and labels meant for people; the JSON outputs keep full precision.
 std::string FormatForTable(double v);
 nlohmann::json NumberOrNull(double v);
+// Standard base64 (RFC 4648, with padding): images embedded in the pages as data: URIs.
+std::string Base64(const std::vector<unsigned char>& bytes);
 nlohmann::json MetricsToJson(const std::map<std::string, double>& metrics);
 
 // Inline-SVG plot helpers shared by report.html and label_accuracy.html.

@@ -1,0 +1,53 @@
+kind: mobile_manipulator
+name: aimm/nav_dock
+description: >-
+  Navigation and accurate docking of paper 002 (Sec. 2.1.1 and 4): from a start anywhere in the workshop the AIMM
+  localises on its recorded laser map (AMCL on the two safety lasers with swerve wheel odometry), plans with Dijkstra
+  on the inflated map, follows the path to a pre-docking pose in front of the workstation's station (on a ray 0 to 30
+  deg from its normal), and docks on the station's ArUco marker with the docking law at 20 Hz. The reference
+  succeeded 40 of 40 times from different starts and target orientations.
+scene: ../../scenes/workshop.xml
+task: nav_dock
+seeds: 40
+ci_seeds: 4
+navigation:
+  map_resolution_m: 0.05
+  survey_start: [-7.0, 0.0]   # the west aisle
+  survey_spacing_m: 1.0
+  inscribed_radius_m: 0.6    # between the base's inscribed (0.40) and circumscribed (0.72) radius
+  inflation_radius_m: 1.2
+  cruise_speed_mps: 0.8
+  particles: 1000
+  laser_range_sigma_m: 0.01
+  laser_rate_hz: 10
+  control_rate_hz: 20
+  start_clearance_m: 0.9
+  start_min_distance_m: 5.0
+  initial_error_m: 0.2
+  initial_error_deg: 5
+  predock_distance_m: 1.2
+  # The workstation's table stands beside the station on the +y side (counter-clockwise): a pre-docking pose there
+  # would put the base on the table. The targets vary over the open side.
+  predock_min_angle_deg: -30
+  predock_max_angle_deg: 0
+  timeout_s: 120
+docking:
+  marker_id: 7
+  controller:
+    max_linear_mps: 0.25
+    max_angular_deg_s: 20
+    position_tolerance_m: 0.005
+    yaw_tolerance_deg: 0.3
+    lost_frames: 10
+    timeout_s: 40
+  success_position_m: 0.02
+  success_yaw_deg: 1.0
+calibration:
+  translation_error_mm: 20
+  rotation_error_deg: 1.0
+criteria:
+  - {metric: nav_dock_success, op: ">=", threshold: 1.0,
+     reference: "paper 002 Sec. 4: navigation and accurate docking succeeded 40 of 40 times"}
+  - {metric: dock_position_error_max_m, op: "<=", threshold: 0.02,
+     reference: "ours: the success tolerance (the paper gives no docking accuracy)"}
+  - {metric: nav_collision_frames, op: "<=", threshold: 0, reference: "ours: navigation never touches the scene"}
