@@ -44,6 +44,14 @@ DhParameters DhParameters::Ur5() {
   return p;
 }
 
+DhParameters DhParameters::Ur10() {
+  DhParameters p;
+  p.d = {0.1273, 0.0, 0.0, 0.163941, 0.1157, 0.0922};
+  p.a = {0.0, -0.612, -0.5723, 0.0, 0.0, 0.0};
+  p.alpha = {kPi / 2, 0.0, 0.0, kPi / 2, -kPi / 2, 0.0};
+  return p;
+}
+
 JointLimits JointLimits::Ur5() { return JointLimits{}; }
 
 bool JointLimits::Contains(const JointVector& q) const {

@@ -8,4 +8,5 @@ testbed_add_scenario_system(NAME mobile_manipulator KIND mobile_manipulator FACT
     src/runner.cc
     src/report_page.cc
     src/system.cc
+    src/hand_eye_task.cc
 )

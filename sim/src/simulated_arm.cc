@@ -1,6 +1,7 @@
 #include "sim/simulated_arm.h"
 
 #include <cmath>
+#include <utility>
 
 namespace sim {
 
@@ -8,6 +9,15 @@ SimulatedArm::SimulatedArm(World* world, const std::string& arm_name, ArmServoCo
     : world_(world), handles_(world->Arm(arm_name)), config_(config) {
   if (handles_.joint.size() != 6) {
     throw SceneError(arm_name, "joints", "expected a 6-joint arm, found " + std::to_string(handles_.joint.size()));
+  }
+}
+
+SimulatedArm::SimulatedArm(World* world, World::ArmHandles handles, ArmServoConfig config)
+    : world_(world), handles_(std::move(handles)), config_(config) {
+  if (handles_.joint.size() != 6) {
+    const char* flange = mj_id2name(world->model(), mjOBJ_BODY, handles_.flange_body);
+    throw SceneError(flange ? flange : "arm", "joints",
+                     "expected a 6-joint arm, found " + std::to_string(handles_.joint.size()));
   }
 }
 

@@ -145,6 +145,38 @@ World::ArmHandles World::Arm(const std::string& name) const {
   return h;
 }
 
+World::ArmHandles World::ArmChain(const std::string& base_body, const std::string& flange_body) const {
+  ArmHandles h;
+  h.base_body = BodyId(base_body);
+  h.flange_body = BodyId(flange_body);
+  std::vector<int> path;  // bodies from the flange up to (not including) the base
+  int b = h.flange_body;
+  for (; b > 0 && b != h.base_body; b = model_->body_parentid[b]) path.push_back(b);
+  if (b != h.base_body) {
+    throw SceneError(label_, flange_body, "does not hang under body '" + base_body + "' (not an arm chain)");
+  }
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    for (int k = 0; k < model_->body_jntnum[*it]; ++k) {
+      const int j = model_->body_jntadr[*it] + k;
+      if (model_->jnt_type[j] != mjJNT_HINGE) continue;
+      const char* jn = mj_id2name(model_.get(), mjOBJ_JOINT, j);
+      const int a = jn ? mj_name2id(model_.get(), mjOBJ_ACTUATOR, jn) : -1;
+      if (a < 0) {
+        throw SceneError(label_, flange_body,
+                         std::string("arm joint ") + (jn ? jn : "?") + " has no actuator of the same name");
+      }
+      h.joint.push_back(j);
+      h.qpos_adr.push_back(model_->jnt_qposadr[j]);
+      h.dof_adr.push_back(model_->jnt_dofadr[j]);
+      h.actuator.push_back(a);
+    }
+  }
+  if (h.joint.empty()) {
+    throw SceneError(label_, flange_body, "no hinge joints between it and body '" + base_body + "' (not an arm)");
+  }
+  return h;
+}
+
 int World::CameraId(const std::string& name) const {
   const int id = mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str());
   if (id < 0) throw SceneError(label_, "camera", "no camera named '" + name + "'");

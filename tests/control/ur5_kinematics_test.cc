@@ -96,6 +96,34 @@ TEST(Ur5Kinematics, InverseRoundTripsAtRandomConfigurations) {
   EXPECT_GT(total_solutions, 1500 * 6);
 }
 
+// The AIMM's arms (paper 002) are UR10s: the same closed form with UR10 CB3 lengths.
+TEST(Ur5Kinematics, Ur10ForwardAndInverseRoundTrip) {
+  const Ur5Kinematics kin(DhParameters::Ur10());
+  const Eigen::Isometry3d zero = kin.Forward(JointVector::Zero());
+  EXPECT_NEAR(zero.translation().x(), -0.612 - 0.5723, 1e-12);
+  EXPECT_NEAR(zero.translation().y(), -(0.163941 + 0.0922), 1e-12);
+  EXPECT_NEAR(zero.translation().z(), 0.1273 - 0.1157, 1e-12);
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  for (int trial = 0; trial < 500; ++trial) {
+    JointVector q;
+    for (int j = 0; j < 6; ++j) q(j) = angle(rng);
+    const Eigen::Isometry3d target = kin.Forward(q);
+    const std::vector<JointVector> solutions = kin.InverseAll(target);
+    ASSERT_FALSE(solutions.empty()) << "trial " << trial;
+    bool contains_original = false;
+    for (const JointVector& s : solutions) {
+      EXPECT_LT(PoseError(kin.Forward(s), target), 1e-8) << "trial " << trial;
+      contains_original = contains_original || SameModTwoPi(s, q, 1e-6);
+    }
+    EXPECT_TRUE(contains_original) << "trial " << trial << " q = " << q.transpose();
+  }
+  // Beyond the UR10's reach (1.18 m from the shoulder) there is no solution.
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(1.4, 0.0, 0.1273);
+  EXPECT_TRUE(kin.InverseAll(far).empty());
+}
+
 TEST(Ur5Kinematics, NearSingularWristIsHandled) {
   const Ur5Kinematics kin;
   for (const double q5 : {0.0, 1e-12, -3e-10, 1e-7}) {

@@ -39,6 +39,7 @@ endforeach()
 foreach(name config_test)
   testbed_scenario_test(mobile_manipulator ${name} testbed::mobile_manipulator)
 endforeach()
+testbed_scenario_test(mobile_manipulator hand_eye_task_test testbed::mobile_manipulator opencv_imgcodecs)
 
 # Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
 add_test(NAME scenarios.cli_bad_input

@@ -1,7 +1,7 @@
 // The World's lookups and ground-truth queries (sim/world.h) on a small inline scene: Find* return the id of the
 // named object of their own type and -1 otherwise, SitePose is the site's full pose, DeepestPenetration is 0 without
 // contacts and the (negative) overlap of two interpenetrating boxes, and the offscreen size is the scene's
-// <visual><global offwidth/offheight>.
+// <visual><global offwidth/offheight>. ArmChain picks one arm of a two-arm instance.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -142,6 +142,81 @@ TEST_F(WorldQueries, ContactsAgainstCountsOnlyContactsWithGeomsNotAllowed) {
 TEST_F(WorldQueries, OffscreenSizeIsTheScenesOffscreenFramebuffer) {
   EXPECT_EQ(world_->offscreen_width(), 800);
   EXPECT_EQ(world_->offscreen_height(), 600);
+}
+
+// A robot with two arms in one instance (as the AIMM): World::ArmChain picks one arm's hinges, base first, skips
+// joint-less bodies on the path, and names the body or joint when the chain is not an arm.
+constexpr char kTwoArms[] = R"(
+<mujoco model="two_arms">
+  <worldbody>
+    <body name="robot" pos="0 0 0.5">
+      <joint name="lift" type="slide" axis="0 0 1"/>
+      <geom type="box" size="0.1 0.1 0.1" mass="1"/>
+      <body name="left_base" pos="0 0.2 0">
+        <body name="left_link1">
+          <joint name="left_j1" type="hinge" axis="0 0 1"/>
+          <geom type="sphere" size="0.05" mass="1"/>
+          <body name="left_tool0" pos="0.2 0 0">
+            <joint name="left_j2" type="hinge" axis="0 1 0"/>
+            <geom type="sphere" size="0.05" mass="1"/>
+          </body>
+        </body>
+      </body>
+      <body name="right_base" pos="0 -0.2 0">
+        <body name="right_link1">
+          <joint name="right_j1" type="hinge" axis="0 0 1"/>
+          <geom type="sphere" size="0.05" mass="1"/>
+          <body name="right_mount" pos="0.1 0 0">
+            <body name="right_tool0" pos="0.1 0 0">
+              <joint name="right_j2" type="hinge" axis="0 1 0"/>
+              <joint name="right_unactuated" type="hinge" axis="1 0 0"/>
+              <geom type="sphere" size="0.05" mass="1"/>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <position name="lift" joint="lift" kp="100"/>
+    <position name="left_j1" joint="left_j1" kp="10"/>
+    <position name="left_j2" joint="left_j2" kp="10"/>
+    <position name="right_j1" joint="right_j1" kp="10"/>
+    <position name="right_j2" joint="right_j2" kp="10"/>
+  </actuator>
+</mujoco>)";
+
+TEST(WorldArmChain, PicksTheHingesOnThePathFromBaseToFlange) {
+  sim_test::ScratchDir dir;
+  SceneSpec spec;
+  spec.scene_file = dir.Write("two_arms.xml", kTwoArms);
+  const World w(spec);
+  const auto id = [&](mjtObj t, const char* n) { return mj_name2id(w.model(), t, n); };
+  const World::ArmHandles left = w.ArmChain("left_base", "left_tool0");
+  EXPECT_EQ(left.base_body, id(mjOBJ_BODY, "left_base"));
+  EXPECT_EQ(left.flange_body, id(mjOBJ_BODY, "left_tool0"));
+  ASSERT_EQ(left.joint.size(), 2u);
+  EXPECT_EQ(left.joint[0], id(mjOBJ_JOINT, "left_j1"));
+  EXPECT_EQ(left.joint[1], id(mjOBJ_JOINT, "left_j2"));
+  EXPECT_EQ(left.actuator[0], id(mjOBJ_ACTUATOR, "left_j1"));
+  EXPECT_EQ(left.actuator[1], id(mjOBJ_ACTUATOR, "left_j2"));
+  EXPECT_EQ(left.qpos_adr[1], w.model()->jnt_qposadr[left.joint[1]]);
+  EXPECT_EQ(left.dof_adr[1], w.model()->jnt_dofadr[left.joint[1]]);
+  // The base body's own joints (the slide on the robot's root) are not part of the chain.
+  EXPECT_EQ(w.ArmChain("robot", "left_tool0").joint.size(), 2u);
+
+  auto message = [&](const std::string& base, const std::string& flange) -> std::string {
+    try {
+      w.ArmChain(base, flange);
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message("left_base", "left_tool").find("left_tool"), std::string::npos);
+  EXPECT_NE(message("left_base", "right_tool0").find("does not hang under"), std::string::npos);
+  EXPECT_NE(message("right_base", "right_tool0").find("right_unactuated"), std::string::npos);
+  EXPECT_NE(message("left_tool0", "left_tool0").find("no hinge joints"), std::string::npos);
 }
 
 }  // namespace

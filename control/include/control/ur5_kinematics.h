@@ -21,6 +21,7 @@ struct DhParameters {
   std::array<double, 6> a{};
   std::array<double, 6> alpha{};
   static DhParameters Ur5();
+  static DhParameters Ur10();  // UR10 CB3 (the AIMM's arms, paper 002 Sec. 2.1)
 };
 
 // Defaults are the UR5 CB3 limits, so a default-constructed JointLimits is never uninitialised.

@@ -29,6 +29,10 @@ struct ArmMoveResult {
 class SimulatedArm {
  public:
   SimulatedArm(World* world, const std::string& arm_name, ArmServoConfig config = {});
+  // An arm given by its handles, e.g. World::ArmChain("aimm/right_ur10", "aimm/right_tool0") of a robot with two
+  // arms. Gravity compensation acts on the chain's own joints (MuJoCo's bias force there includes the load of the
+  // bodies below and the motion of the bodies above); the rest of the robot is left to its own servos.
+  SimulatedArm(World* world, World::ArmHandles handles, ArmServoConfig config = {});
 
   // Hidden encoder calibration error: the controller commands q, the joints stand at q + offset.
   void SetJointOffsets(const control::JointVector& offset) { offset_ = offset; }

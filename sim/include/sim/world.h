@@ -93,6 +93,11 @@ class World {
     int flange_body = -1;
   };
   ArmHandles Arm(const std::string& name) const;
+  // A sub-chain of an instance, for robots with more than one arm (the AIMM's "aimm/right_ur10" to
+  // "aimm/right_tool0"): the hinge joints on the body path from flange_body up to base_body, base first, each with
+  // a position actuator of the same name. Throws SceneError naming the body when either body is absent or
+  // flange_body does not hang under base_body, and naming the joint when it has no actuator.
+  ArmHandles ArmChain(const std::string& base_body, const std::string& flange_body) const;
 
   int CameraId(const std::string& name) const;  // throws SceneError when absent
   // Ids by name, -1 when absent: for callers that report a missing name as their own user's field.
