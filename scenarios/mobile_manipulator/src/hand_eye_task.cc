@@ -188,6 +188,7 @@ HandEyeTaskResult RunHandEyeCalibrationTask(sim::World& world, sim::OffscreenRen
       continue;
     }
     vr["reachable"] = true;
+    vr["q_rad"] = std::vector<double>(q_goal->data(), q_goal->data() + 6);
     const control::JointMove move = control::PlanJointMove(kin, q, *q_goal, config.motion);
     const sim::ArmMoveResult moved = arm.Execute(move);
     acquisition_s += moved.motion_s + moved.settle_s;

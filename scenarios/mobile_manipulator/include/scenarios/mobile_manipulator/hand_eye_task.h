@@ -79,7 +79,7 @@ struct HandEyeTaskResult {
   // (guess_*_error_*), arm_base_drift_mm (how far the arm base moved in the world during the task), acquisition_s
   // (simulated time of the moves).
   std::map<std::string, double> metrics;
-  // Per view: planned flange pose reachable, detected, the corner order's source, the residual of its corners at
+  // Per view: planned flange pose reachable, its commanded joints (q_rad), detected, the corner order's source, the residual of its corners at
   // the solution (px); and the solver's message.
   nlohmann::json report;
 };
