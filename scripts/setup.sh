@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake pkg-config git
   libmujoco-dev libosmesa6-dev libtinyxml2-dev
-  libeigen3-dev libopencv-dev libpcl-dev libceres-dev
+  libeigen3-dev libopencv-dev libopencv-contrib-dev libpcl-dev libceres-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev

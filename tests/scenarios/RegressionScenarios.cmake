@@ -52,7 +52,8 @@ endforeach()
 
 # Mobile manipulator (kind: mobile_manipulator).
 foreach(scenario
-    mobile_manipulator/dock_envelope)
+    mobile_manipulator/dock_envelope
+    mobile_manipulator/nav_dock)
   add_scenario_regression_test(${scenario})
 endforeach()
 

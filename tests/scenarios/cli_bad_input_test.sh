@@ -211,6 +211,16 @@ bad_wc="$scratch/wheelchair_via_dataset.yaml"
 valid_wheelchair >"$bad_wc"
 expect_bad_input wheelchair_via_dataset "$bad_wc" "kind" dataset "$bad_wc"
 
+# Mobile manipulator: a marker id the station does not carry (found only when the scene is compiled), a misspelt key.
+bad_mm="$scratch/aimm_unknown_marker.yaml"
+sed 's/  marker_id: 8/  marker_id: 9/' "$repo/scenarios/mobile_manipulator/dock_envelope.yaml" \
+  | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
+expect_bad_input aimm_unknown_marker "$bad_mm" "docking.marker_id" run "$bad_mm" --seed 1
+bad_mm="$scratch/aimm_unknown_key.yaml"
+sed 's/  rate_hz: 20/  rate_hzz: 20/' "$repo/scenarios/mobile_manipulator/dock_envelope.yaml" \
+  | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
+expect_bad_input aimm_unknown_key "$bad_mm" "docking.rate_hzz" run "$bad_mm"
+
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

@@ -109,5 +109,26 @@ TEST_F(MobileManipulatorConfigTest, MistakesNameTheField) {
               "docking.width/height");
 }
 
+TEST_F(MobileManipulatorConfigTest, ShippedNavDockLoadsAndNavigationMistakesNameTheField) {
+  const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/nav_dock.yaml"));
+  EXPECT_EQ(c.name, "aimm/nav_dock");
+  EXPECT_EQ(c.task, MobileManipulatorScenarioConfig::Task::kNavDock);
+  EXPECT_EQ(c.seeds, 40);  // the reference's 40 runs
+  EXPECT_NEAR(c.navigation.predock_min_angle_rad, -30 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(c.navigation.survey.start_x, -7.0, 1e-12);
+  const std::string nav = "navigation: {survey_start: [-7, 0]}\n";
+  EXPECT_EQ(LoadMobileManipulatorScenario(Write(Yaml("nav_dock", nav, "seeds: 3\n"))).seeds, 3);
+  ExpectError(Yaml("nav_dock", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n"), "envelope", "only for task");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n", "seeds: 4\n"), "seeds",
+              "one seed per envelope cell");
+  ExpectError(Yaml("nav_dock", "navigation: {survey_start: [1, 2, 3]}\n"), "navigation.survey_start");
+  ExpectError(Yaml("nav_dock", "navigation: {inscribed_radius_m: 1.5, inflation_radius_m: 1.0}\n"),
+              "navigation.inflation_radius_m");
+  ExpectError(Yaml("nav_dock", "navigation: {predock_min_angle_deg: 10, predock_max_angle_deg: -10}\n"),
+              "navigation.predock_min_angle_deg");
+  ExpectError(Yaml("nav_dock", "navigation: {particles: 3}\n"), "navigation.particles");
+  ExpectError(Yaml("nav_dock", "navigation: {lidar: 1}\n"), "navigation.lidar", "unknown key");
+}
+
 }  // namespace
 }  // namespace scenarios
