@@ -53,7 +53,8 @@ endforeach()
 # Mobile manipulator (kind: mobile_manipulator).
 foreach(scenario
     mobile_manipulator/dock_envelope
-    mobile_manipulator/nav_dock)
+    mobile_manipulator/nav_dock
+    mobile_manipulator/hand_eye_calibration)
   add_scenario_regression_test(${scenario})
 endforeach()
 

@@ -92,6 +92,44 @@ void ReadNavigation(const std::string& path, Fields& f, NavigationConfig* n) {
   n->timeout_s = k.Positive("timeout_s", n->timeout_s);
 }
 
+void ReadHandEye(const std::string& path, Fields& f, HandEyeTaskConfig* h) {
+  if (f.Has("hand_eye")) {
+    Fields k(path, "hand_eye", f.Node("hand_eye"),
+             {"camera", "camera_site", "width", "height", "arm", "torso_lift_m", "torso_rotate_deg", "pattern_site",
+              "views", "view_distance_m", "max_tilt_deg", "max_roll_deg", "guess_translation_mm", "guess_rotation_deg",
+              "joint_offset_sigma_deg", "pixel_noise_sigma"});
+    k.Optional("camera", &h->camera);
+    k.Optional("camera_site", &h->camera_site);
+    k.Optional("width", &h->width);
+    k.Optional("height", &h->height);
+    if (h->width < 16 || h->height < 16 || h->width > 1280 || h->height > 1024) {
+      k.Fail("hand_eye.width/height", "must be within 16..1280 x 16..1024 pixels");
+    }
+    k.Optional("arm", &h->arm);
+    h->torso_lift_m = k.NonNegative("torso_lift_m", h->torso_lift_m);
+    if (h->torso_lift_m > 0.67) k.Fail("hand_eye.torso_lift_m", "the torso lifts at most 0.67 m");
+    k.Optional("torso_rotate_deg", &h->torso_rotate_rad);
+    if (k.Has("torso_rotate_deg")) h->torso_rotate_rad *= kDeg;
+    k.Optional("pattern_site", &h->pattern_site);
+    k.Optional("views", &h->viewpoints.num_views);
+    if (h->viewpoints.num_views < 3) k.Fail("hand_eye.views", "must be >= 3");
+    h->viewpoints.distance_m = k.Positive("view_distance_m", h->viewpoints.distance_m);
+    h->viewpoints.max_tilt_rad = k.NonNegative("max_tilt_deg", h->viewpoints.max_tilt_rad / kDeg) * kDeg;
+    h->viewpoints.max_roll_rad = k.NonNegative("max_roll_deg", h->viewpoints.max_roll_rad / kDeg) * kDeg;
+    const double t = k.NonNegative("guess_translation_mm", h->guess_camera_translation_m * 1000.0) / 1000.0;
+    const double r = k.NonNegative("guess_rotation_deg", h->guess_camera_rotation_rad / kDeg) * kDeg;
+    h->guess_camera_translation_m = h->guess_pattern_translation_m = t;
+    h->guess_camera_rotation_rad = h->guess_pattern_rotation_rad = r;
+    h->joint_offset_sigma_rad = k.NonNegative("joint_offset_sigma_deg", h->joint_offset_sigma_rad / kDeg) * kDeg;
+    h->pixel_noise_sigma = k.NonNegative("pixel_noise_sigma", h->pixel_noise_sigma);
+  }
+  try {
+    h->Validate();
+  } catch (const std::invalid_argument& e) {
+    f.Fail("hand_eye", e.what());
+  }
+}
+
 }  // namespace
 
 EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
@@ -121,8 +159,8 @@ EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
 MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string& path) {
   MobileManipulatorScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "mobile_manipulator",
-                                 {"task", "robot", "swerve", "docking", "envelope", "navigation", "calibration", "seeds",
-                                  "ci_seeds"});
+                                 {"task", "robot", "swerve", "docking", "envelope", "navigation", "hand_eye", "calibration",
+                                  "seeds", "ci_seeds"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
 
@@ -131,9 +169,13 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     c.task = MobileManipulatorScenarioConfig::Task::kDockEnvelope;
   } else if (task == "nav_dock") {
     c.task = MobileManipulatorScenarioConfig::Task::kNavDock;
+  } else if (task == "hand_eye_calibration") {
+    c.task = MobileManipulatorScenarioConfig::Task::kHandEyeCalibration;
   } else {
-    f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope, nav_dock)");
+    f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope, nav_dock, hand_eye_calibration)");
   }
+  const bool hand_eye_task = c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration;
+  if (!hand_eye_task && f.Has("hand_eye")) f.Fail("hand_eye", "only for task hand_eye_calibration");
   const bool envelope_task = c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope;
 
   if (f.Has("robot")) {
@@ -190,7 +232,9 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
 
   auto& e = c.envelope;
   if (!envelope_task && f.Has("envelope")) f.Fail("envelope", "only for task dock_envelope");
-  if (envelope_task && f.Has("navigation")) f.Fail("navigation", "only for task nav_dock");
+  if (!(c.task == MobileManipulatorScenarioConfig::Task::kNavDock) && f.Has("navigation")) {
+    f.Fail("navigation", "only for task nav_dock");
+  }
   if (envelope_task) {
     if (f.Has("seeds") || f.Has("ci_seeds")) f.Fail("seeds", "task dock_envelope runs one seed per envelope cell");
     if (!f.Has("envelope")) f.Fail("envelope", "required for task dock_envelope");
@@ -222,7 +266,11 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
   } else {
     file.ReadSeeds(&c.seeds, &c.ci_seeds);
-    ReadNavigation(path, f, &c.navigation);
+    if (hand_eye_task) {
+      ReadHandEye(path, f, &c.hand_eye);
+    } else {
+      ReadNavigation(path, f, &c.navigation);
+    }
   }
   c.criteria = yaml_detail::ReadCriteria(f, "criteria");
   CheckCriteriaMetrics(path, "criteria", c.criteria, MobileManipulatorMetrics());

@@ -176,8 +176,34 @@ std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
       << "</td>" << report_html::YesNoCell(c.passed, "pass", "FAIL") << "<td>" << EscapeXml(c.reference) << "</td></tr>";
   }
   o << "</table></section>";
-  const bool navigation = report_html::Str(j, "task") == "nav_dock";
-  if (navigation) {
+  const std::string task = report_html::Str(j, "task");
+  const bool navigation = task == "nav_dock";
+  if (task == "hand_eye_calibration") {
+    o << "<section><h2>Hand-eye calibration</h2><p>Docked at the workstation, the right arm moves the wrist camera "
+         "to viewpoints generated around a rough guess of the chessboard's pose (paper 002, Eq. 2-3); the corners found "
+         "on each rendered image and the arm's forward kinematics go into a joint Ceres optimisation of the "
+         "flange-camera transform and the pattern pose (Eq. 4-5). The consistency figure is the paper's: the mean error "
+         "of the pattern's pose over the images (real robot: 1.67 mm and 3.87 mrad). The mount error is against the "
+         "simulator's true transform, which the real robot cannot measure. The robot's joints carry hidden encoder "
+         "offsets drawn per seed: its kinematic error.</p>";
+    o << "<div class=\"scroll\"><table><tr><th>seed</th><th>outcome</th><th>views used / planned</th>"
+         "<th>mount error (mm / mrad)</th><th>pattern error (mm / mrad)</th><th>consistency (mm / mrad)</th>"
+         "<th>reprojection RMS (px)</th></tr>";
+    for (const auto& s : j.at("seeds")) {
+      const nlohmann::json empty = nlohmann::json::object();
+      const nlohmann::json& m = s.contains("metrics") ? s["metrics"] : empty;
+      const bool ok = s.value("completed", false) && s.value("outcome", std::string()) == "calibrated";
+      o << "<tr" << (ok ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0) << "</td><td>"
+        << EscapeXml(s.value("outcome", s.value("failure_reason", std::string()))) << "</td><td class=\"num\">"
+        << Fixed(Num(m, "views_used"), 0) << " / " << Fixed(Num(m, "views_planned"), 0) << "</td><td class=\"num\">"
+        << Fixed(Num(m, "hand_eye_translation_error_mm"), 2) << " / " << Fixed(Num(m, "hand_eye_rotation_error_mrad"), 2)
+        << "</td><td class=\"num\">" << Fixed(Num(m, "pattern_translation_error_mm"), 2) << " / "
+        << Fixed(Num(m, "pattern_rotation_error_mrad"), 2) << "</td><td class=\"num\">"
+        << Fixed(Num(m, "consistency_translation_mm"), 2) << " / " << Fixed(Num(m, "consistency_rotation_mrad"), 2)
+        << "</td><td class=\"num\">" << Fixed(Num(m, "reprojection_rms_px"), 3) << "</td></tr>";
+    }
+    o << "<tr><td>paper 002</td><td>real AIMM</td><td></td><td></td><td></td><td class=\"num\">1.67 / 3.87</td><td></td></tr>";
+  } else if (navigation) {
     o << "<section><h2>Navigation</h2><p>The recorded map (a laser survey of the workshop; black occupied, grey unknown) "
          "with each run's planned path (dashed), driven path (blue: navigated and docked, red: failed), start (circle) "
          "and pre-docking goal (orange). The map files are in map/ (map_server format).</p>"

@@ -73,6 +73,8 @@ struct MobileManipulatorRunner::Impl {
   std::vector<std::unique_ptr<sim::SimulatedLaser>> lasers;
   std::vector<PlanarPose> X_base_laser;  // the lasers' mountings on the base (the robot's drawings)
   std::vector<int> start_cells;          // costmap cells a seed may start on
+  // Task hand_eye_calibration: the wrist camera's renderer.
+  std::unique_ptr<sim::OffscreenRenderer> wrist_renderer;
 
   PlanarPose TrueBase() const { return PlanarOf(world->SitePose(base_site)); }
 
@@ -181,6 +183,15 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
                             ") not seen by " + c.docking.camera + " from the docked pose: " + seen.message);
   }
   if (c.task == MobileManipulatorScenarioConfig::Task::kNavDock) PrepareNavigation();
+  if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
+    const auto& h = c.hand_eye;
+    need(world.FindCamera(prefix + h.camera), "camera '" + prefix + h.camera + "'", "hand_eye.camera");
+    need(world.FindSite(h.pattern_site), "site '" + h.pattern_site + "'", "hand_eye.pattern_site");
+    if (h.width > world.offscreen_width() || h.height > world.offscreen_height()) {
+      throw ScenarioError(c.file, "hand_eye.width/height", "exceeds the scene's offscreen buffer");
+    }
+    I.wrist_renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), h.width, h.height);
+  }
 }
 
 void MobileManipulatorRunner::PrepareNavigation() {
@@ -249,6 +260,40 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     res.report["failure_reason"] = why;
     return res;
   };
+
+  if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
+    // Docked at the workstation, the wrist camera is calibrated on the chessboard (paper 002, Eq. 2-5).
+    if (auto bad = I.Place(I.docked)) return fail(*bad);
+    HandEyeFrameHook frames;
+    if (hook) {
+      frames = [&](int view, const cv::Mat& rgb, bool detected) {
+        DockingFrameView v;
+        v.t = view;
+        v.rgb = &rgb;
+        v.state = "view " + std::to_string(view) + (detected ? ": chessboard found" : ": chessboard NOT found");
+        hook(v);
+      };
+    }
+    HandEyeTaskResult r;
+    {
+      perception::StageTimer::ScopedStage s(&timer, "hand_eye_task");
+      r = RunHandEyeCalibrationTask(world, *I.wrist_renderer, c.robot, c.hand_eye, StreamSeed(seed, 0, 21), frames);
+    }
+    res.record.metrics = r.metrics;
+    res.record.metrics["hand_eye_success"] = r.completed ? 1.0 : 0.0;
+    res.outcome = r.completed ? "calibrated" : r.failure_reason;
+    res.success = r.completed;
+    res.report = r.report;
+    res.report["seed"] = seed;
+    res.report["completed"] = true;
+    res.report["outcome"] = res.outcome;
+    res.report["metrics"] = r.metrics;
+    for (const auto& [stage, st] : timer.Stats()) res.record.timings.push_back({stage, st.count, st.mean_ms, st.p95_ms, st.max_ms});
+    res.record.completed = true;
+    res.record.sim_duration_s = world.time();
+    res.record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    return res;
+  }
 
   // What perception is told about the docking camera this seed (the reference is recorded through it too).
   const CalibrationError calibration_error = DrawCalibrationError(c.calibration_error, StreamSeed(seed, 0, 7));

@@ -47,6 +47,30 @@ const MetricCatalogue& MobileManipulatorMetrics() {
     c.Add({"localisation_error_max_m", "m", Pooling::kMax, "largest distance of AMCL's estimate from the true base"});
     c.Add({"arrival_position_error_m", "m", Pooling::kMean, "true base to the pre-docking goal at arrival"});
     c.Add({"arrival_yaw_error_deg", "deg", Pooling::kMean, "true heading against the pre-docking goal's at arrival"});
+    // Hand-eye calibration (paper 002, Eq. 2-5); scenarios/mobile_manipulator/hand_eye_task.h.
+    c.Add({"hand_eye_success", "1", Pooling::kRate, "the calibration ran to a solution"});
+    c.Add({"hand_eye_translation_error_mm", "mm", Pooling::kMean, "estimated flange-camera transform vs the true one"});
+    c.Add({"hand_eye_rotation_error_mrad", "mrad", Pooling::kMean, "its rotation error"});
+    c.Add({"pattern_translation_error_mm", "mm", Pooling::kMean, "estimated pattern pose in the arm base vs the true one"});
+    c.Add({"pattern_rotation_error_mrad", "mrad", Pooling::kMean, "its rotation error"});
+    c.Add({"consistency_translation_mm", "mm", Pooling::kMean,
+           "the paper's figure: mean error of the pattern's pose over the images (paper: 1.67 mm)"});
+    c.Add({"consistency_rotation_mrad", "mrad", Pooling::kMean, "its rotation part (paper: 3.87 mrad)"});
+    c.Add({"reprojection_rms_px", "px", Pooling::kMean, "RMS reprojection error of the chessboard corners at the solution"});
+    c.Add({"views_planned", "count", Pooling::kMean, "viewpoints generated around the rough pattern pose"});
+    c.Add({"views_unreachable", "count", Pooling::kSum, "viewpoints without an inverse-kinematics solution"});
+    c.Add({"views_not_settled", "count", Pooling::kSum, "moves after which the arm did not settle"});
+    c.Add({"views_not_detected", "count", Pooling::kSum, "images in which the chessboard was not found"});
+    c.Add({"views_detected", "count", Pooling::kMean, "images in which the chessboard was found"});
+    c.Add({"views_used", "count", Pooling::kMean, "images the solver used"});
+    c.Add({"guess_hand_eye_translation_error_mm", "mm", Pooling::kMean, "the rough initial guess's error (mount)"});
+    c.Add({"guess_hand_eye_rotation_error_mrad", "mrad", Pooling::kMean, "and its rotation error"});
+    c.Add({"guess_pattern_translation_error_mm", "mm", Pooling::kMean, "the rough initial guess's error (pattern)"});
+    c.Add({"guess_pattern_rotation_error_mrad", "mrad", Pooling::kMean, "and its rotation error"});
+    c.Add({"acquisition_s", "s", Pooling::kMean, "simulated time to visit the viewpoints and take the images"});
+    c.Add({"arm_base_drift_mm", "mm", Pooling::kMax, "how far the arm's base moved during the task (the base settling)"});
+    c.Add({"hand_eye_translation_error_max_mm", "mm", P, "largest flange-camera translation error over the seeds"});
+    c.Add({"hand_eye_rotation_error_max_mrad", "mrad", P, "largest flange-camera rotation error over the seeds"});
     c.Add({"closest_obstacle_distance_min_m", "m", P, "closest approach to a mapped obstacle over every run"});
     c.Add({"dock_success_rate_outside_reference_region", "1", P,
            "docked runs / runs whose cell lies outside the reference's failure region"});
@@ -82,6 +106,15 @@ std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<con
   std::map<std::string, double> pooled = {{"dock_position_error_max_m", pos_max},
                                           {"dock_yaw_error_max_deg", yaw_max},
                                           {"dock_position_error_docked_mean_m", ok ? pos_sum / ok : NAN}};
+  for (const char* k : {"hand_eye_translation_error", "hand_eye_rotation_error"}) {
+    const std::string unit = std::string(k) == "hand_eye_translation_error" ? "_mm" : "_mrad";
+    double worst = NAN;
+    for (const auto* s : seeds) {
+      const auto it = s->record.metrics.find(k + unit);
+      if (it != s->record.metrics.end() && std::isfinite(it->second)) worst = std::isnan(worst) ? it->second : std::max(worst, it->second);
+    }
+    if (!std::isnan(worst)) pooled[std::string(k) + "_max" + unit] = worst;
+  }
   if (envelope) {
     pooled["dock_success_rate_outside_reference_region"] = outside ? static_cast<double>(outside_ok) / outside : NAN;
     pooled["dock_success_rate_in_reference_region"] = inside ? static_cast<double>(inside_ok) / inside : NAN;

@@ -75,8 +75,15 @@ class MobileManipulatorScenario : public Scenario {
   }
 
   std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
-    return PoolMobileManipulatorMetrics(Ours(completed),
-                                        config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope);
+    auto pooled = PoolMobileManipulatorMetrics(Ours(completed),
+                                               config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope);
+    // Each task pools what it measured: no docking or navigation figures for a calibration, and the reverse.
+    const bool hand_eye = config_.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration;
+    for (auto it = pooled.begin(); it != pooled.end();) {
+      const bool calibration_metric = it->first.rfind("hand_eye_", 0) == 0;
+      it = calibration_metric == hand_eye ? std::next(it) : pooled.erase(it);
+    }
+    return pooled;
   }
 
   std::string SeedHeadline(const SeedResult& result) const override {
@@ -87,6 +94,13 @@ class MobileManipulatorScenario : public Scenario {
     const std::string dock =
         fmt::format("{} ({}), error {:.1f} mm {:.2f} deg", r->success ? "docked" : "FAILED", r->outcome,
                     1000 * metric("dock_position_error_m"), metric("dock_yaw_error_deg"));
+    if (config_.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
+      return fmt::format("{}: mount error {:.2f} mm {:.2f} mrad, consistency {:.2f} mm {:.2f} mrad (paper 1.67 mm 3.87 mrad), "
+                         "{:.0f} of {:.0f} views used",
+                         r->outcome, metric("hand_eye_translation_error_mm"), metric("hand_eye_rotation_error_mrad"),
+                         metric("consistency_translation_mm"), metric("consistency_rotation_mrad"), metric("views_used"),
+                         metric("views_planned"));
+    }
     if (config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
       return fmt::format("attack {:+.0f} deg at {:.2f} m: {} in {:.1f} s", metric("attack_angle_deg"),
                          metric("start_distance_m"), dock, metric("dock_time_s"));
@@ -120,7 +134,7 @@ class MobileManipulatorScenario : public Scenario {
     for (const SeedResult* s : seeds) {
       if (const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(s)) {
         j["seeds"].push_back(r->report);
-        if (!r->success) {
+        if (!r->success && config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
           (r->cell.in_reference_failure_region ? failed_in : failed_out) += 1;
           where.push_back(fmt::format("{:+.0f} deg at {:.2f} m ({})", r->cell.attack_angle_rad * 180.0 / M_PI,
                                       r->cell.distance_m, r->outcome));
@@ -158,6 +172,8 @@ class MobileManipulatorScenario : public Scenario {
                   {"resolution", g.resolution}, {"origin", {g.origin_x, g.origin_y}},
                   {"png_base64", report_format::Base64(png)}};
       j["task"] = "nav_dock";
+    } else if (config_.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
+      j["task"] = "hand_eye_calibration";
     } else {
       j["task"] = "dock_envelope";
     }

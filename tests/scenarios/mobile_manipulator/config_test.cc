@@ -130,5 +130,17 @@ TEST_F(MobileManipulatorConfigTest, ShippedNavDockLoadsAndNavigationMistakesName
   ExpectError(Yaml("nav_dock", "navigation: {lidar: 1}\n"), "navigation.lidar", "unknown key");
 }
 
+TEST_F(MobileManipulatorConfigTest, ShippedHandEyeLoadsAndHandEyeMistakesNameTheField) {
+  const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/hand_eye_calibration.yaml"));
+  EXPECT_EQ(c.task, MobileManipulatorScenarioConfig::Task::kHandEyeCalibration);
+  EXPECT_EQ(c.hand_eye.viewpoints.num_views, 15);
+  EXPECT_NEAR(c.hand_eye.joint_offset_sigma_rad, 0.05 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(c.hand_eye.guess_pattern_translation_m, 0.03, 1e-12);
+  ExpectError(Yaml("hand_eye_calibration", "hand_eye: {views: 2}\n"), "hand_eye.views");
+  ExpectError(Yaml("hand_eye_calibration", "hand_eye: {torso_lift_m: 0.9}\n"), "hand_eye.torso_lift_m");
+  ExpectError(Yaml("hand_eye_calibration", "hand_eye: {viewz: 2}\n"), "hand_eye.viewz", "unknown key");
+  ExpectError(Yaml("nav_dock", "hand_eye: {views: 5}\n"), "hand_eye", "only for task");
+}
+
 }  // namespace
 }  // namespace scenarios

@@ -17,6 +17,7 @@
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/stated_calibration.h"
 #include "scenarios/core/yaml_fields.h"
+#include "scenarios/mobile_manipulator/hand_eye_task.h"
 #include "perception/laser_localization.h"
 #include "sim/occupancy_map_recorder.h"
 #include "sim/simulated_laser.h"
@@ -91,7 +92,7 @@ struct NavigationConfig {
 };
 
 struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
-  enum class Task { kDockEnvelope, kNavDock };
+  enum class Task { kDockEnvelope, kNavDock, kHandEyeCalibration };
   Task task = Task::kDockEnvelope;
   std::string robot_model = "aimm";  // models/robots/<model>.xml
   std::string robot = "aimm";        // its instance name in the scene
@@ -101,6 +102,7 @@ struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
   DockingTaskConfig docking;
   EnvelopeConfig envelope;  // task dock_envelope
   NavigationConfig navigation;  // task nav_dock
+  HandEyeTaskConfig hand_eye;   // task hand_eye_calibration (the robot docked at docking.docked_pose_site)
   CalibrationErrorConfig calibration_error;  // of the docking camera (it cancels: the reference is recorded with it)
   std::vector<CriterionConfig> criteria;
 
