@@ -27,6 +27,9 @@ void MarkerDockingConfig::Validate() const {
   if (!(line_of_sight_rate_share >= 0.0) || !std::isfinite(line_of_sight_rate_share)) {
     throw ControllerConfigError("line_of_sight_rate_share", "line_of_sight_rate_share must be >= 0 and finite");
   }
+  if (!(min_range_share >= 0.0) || !(min_range_share <= 1.0)) {
+    throw ControllerConfigError("min_range_share", "min_range_share must lie within [0, 1]");
+  }
   if (!(bearing_blend_m >= 0.0) || !std::isfinite(bearing_blend_m)) {
     throw ControllerConfigError("bearing_blend_m", "bearing_blend_m must be >= 0 and finite");
   }
@@ -90,6 +93,18 @@ MarkerDockingController::Output MarkerDockingController::Update(double t,
         vy *= config_.max_linear_mps / speed;
       }
       const double range = std::hypot(p.x(), p.y());
+      const double min_range = config_.min_range_share * std::hypot(p_ref.x(), p_ref.y());
+      if (range > 1e-6) {
+        // The closing speed toward the marker, cut so that the range does not drop below min_range within a frame
+        // at the proportional rate.
+        const double ux = p.x() / range, uy = p.y() / range;
+        const double toward = vx * ux + vy * uy;
+        const double allowed = std::max(0.0, config_.linear_gain * (range - min_range));
+        if (toward > allowed) {
+          vx -= (toward - allowed) * ux;
+          vy -= (toward - allowed) * uy;
+        }
+      }
       if (config_.line_of_sight_rate_share > 0.0 && range > 1e-6) {
         const double v_perpendicular = std::abs(vx * p.y() - vy * p.x()) / range;
         const double allowed = config_.line_of_sight_rate_share * config_.max_angular_radps * range;

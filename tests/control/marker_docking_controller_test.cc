@@ -173,6 +173,19 @@ TEST(MarkerDockingController, SmallErrorsStillCommandTheMinimumSpeeds) {
   EXPECT_LT(std::hypot(near.twist.vx, near.twist.vy), config.min_linear_mps);
 }
 
+TEST(MarkerDockingController, NeverClosesInOnTheMarkerBelowTheMinimumRange) {
+  // Reference: the marker 1.0 m ahead. Now it is 0.9 m ahead and 0.3 m to the left: the goal lies ahead-left, but
+  // the base is already nearer than 0.95 of the reference range, so it may not close in any further.
+  const Eigen::Isometry3d ref = Planar(1.0, 0.0, 0.0);
+  MarkerDockingConfig config;
+  MarkerDockingController c(config, ref);
+  const Eigen::Vector2d p(0.9, 0.3);
+  const auto out = c.Update(0.0, Planar(p.x(), p.y(), 0.0), Eigen::Isometry3d::Identity());
+  const double toward = (out.twist.vx * p.x() + out.twist.vy * p.y()) / p.norm();
+  EXPECT_LE(toward, 1e-12);
+  EXPECT_GT(std::hypot(out.twist.vx, out.twist.vy), 0.0);  // it still moves, around the marker
+}
+
 TEST(MarkerDockingController, InvalidConfigNamesTheField) {
   MarkerDockingConfig config;
   config.max_linear_mps = 0.0;

@@ -38,6 +38,10 @@ struct MarkerDockingConfig {
   // stays within this share of max_angular_radps, so the heading can keep up and the marker stays in view.
   // 0: no limit.
   double line_of_sight_rate_share = 0.5;
+  // Never closer to the marker than this share of the camera's distance to it at the reference: nearer, the marker
+  // outgrows the camera's view (at the AIMM's docking camera, the bottom of the print leaves the image first). The
+  // translation toward the marker is cut to what keeps that range. 0: no limit.
+  double min_range_share = 0.95;
 
   // Throws ControllerConfigError (field = the member name) on a non-positive or non-finite value.
   void Validate() const;
