@@ -46,6 +46,12 @@ void ReadController(Fields k, control::MarkerDockingConfig* d) {
   k.Optional("lost_frames", &d->lost_frames);
   if (d->lost_frames < 1) k.Fail(k.Path("lost_frames"), "must be >= 1");
   d->timeout_s = k.Positive("timeout_s", d->timeout_s);
+  d->min_linear_mps = k.NonNegative("min_linear_mps", d->min_linear_mps);
+  d->min_angular_radps = k.NonNegative("min_angular_deg_s", d->min_angular_radps / kDeg) * kDeg;
+  // The three terms that keep the marker in view; 0 switches each off (0, 0, 0: the plain proportional law).
+  d->bearing_blend_m = k.NonNegative("bearing_blend_m", d->bearing_blend_m);
+  d->line_of_sight_rate_share = k.NonNegative("line_of_sight_rate_share", d->line_of_sight_rate_share);
+  d->min_range_share = k.NonNegative("min_range_share", d->min_range_share);
 }
 
 void ReadNavigation(const std::string& path, Fields& f, NavigationConfig* n) {
@@ -219,7 +225,8 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     if (k.Has("controller")) ReadController(Fields(path, "docking.controller", k.Node("controller"),
                                                    {"linear_gain", "angular_gain", "max_linear_mps", "max_angular_deg_s",
                                                     "position_tolerance_m", "yaw_tolerance_deg", "settle_frames",
-                                                    "lost_frames", "timeout_s"}),
+                                                    "lost_frames", "timeout_s", "min_linear_mps", "min_angular_deg_s",
+                                                    "bearing_blend_m", "line_of_sight_rate_share", "min_range_share"}),
                                             &d.controller);
     d.success_position_m = k.Positive("success_position_m", d.success_position_m);
     d.success_yaw_rad = k.Positive("success_yaw_deg", d.success_yaw_rad / kDeg) * kDeg;

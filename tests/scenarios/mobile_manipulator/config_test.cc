@@ -102,6 +102,17 @@ TEST_F(MobileManipulatorConfigTest, MistakesNameTheField) {
   ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
                    "docking: {controller: {max_linear_mps: -1}}\n"),
               "docking.controller.max_linear_mps");
+  ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
+                   "docking: {controller: {min_range_share: 1.5}}\n"),
+              "docking.controller.min_range_share");
+  {
+    const auto plain = LoadMobileManipulatorScenario(
+        Write(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
+                   "docking: {controller: {bearing_blend_m: 0, line_of_sight_rate_share: 0, min_range_share: 0}}\n")));
+    EXPECT_EQ(plain.docking.controller.bearing_blend_m, 0.0);
+    EXPECT_EQ(plain.docking.controller.line_of_sight_rate_share, 0.0);
+    EXPECT_EQ(plain.docking.controller.min_range_share, 0.0);
+  }
   ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n", "robot: {model: tank}\n"),
               "robot.model", "unknown model");
   ExpectError(Yaml("dock_envelope", "envelope: {attack_angles_deg: [0], distances_m: [1]}\n",
