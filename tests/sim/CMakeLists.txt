@@ -25,6 +25,9 @@ foreach(name
 endforeach()
 # The asset-file tests write small PNGs.
 target_link_libraries(sim_scene_composer_test PRIVATE opencv_imgcodecs)
+# The robot-model tests write their camera views as PNGs (model_test_support.h).
+target_link_libraries(sim_wheelchair_model_test PRIVATE opencv_imgcodecs opencv_imgproc)
+target_link_libraries(sim_aimm_model_test PRIVATE opencv_imgcodecs opencv_imgproc)
 # The workshop's marker and chessboard are read back with OpenCV's detectors (aruco, calib3d).
 target_link_libraries(sim_workshop_scene_test PRIVATE opencv_aruco opencv_calib3d opencv_imgcodecs)
 # Writes the workshop's textures (the committed PNGs in models/textures/ are its output; workshop_scene_test checks).

@@ -22,31 +22,19 @@
 
 #include "sim/offscreen_renderer.h"
 #include "sim/world.h"
+#include "model_test_support.h"
 #include "sim_test_support.h"
 
 namespace {
 
+using sim_test::Between;
+using sim_test::Gl;
+using sim_test::ReadText;
 using sim_test::SourcePath;
+using sim_test::WritePng;
 
 constexpr double kWheelRadius = 0.17;  // m, the tyre geoms' radius
 constexpr double kTrackWidth = 0.56;   // m, between the drive wheels' mid-planes
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot read " << path;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The text between the first `open` and the next `close` (both excluded).
-std::string Between(const std::string& text, const std::string& open, const std::string& close) {
-  const size_t a = text.find(open);
-  if (a == std::string::npos) throw std::runtime_error("missing " + open);
-  const size_t b = text.find(close, a + open.size());
-  if (b == std::string::npos) throw std::runtime_error("missing " + close);
-  return text.substr(a + open.size(), b - a - open.size());
-}
 
 // The scene with the wheelchair's body (placed at (x, y) on the floor, turned by yaw_deg), its materials and its
 // actuators spliced in.
@@ -374,62 +362,6 @@ TEST(WheelchairModel, CameraLooksForwardTiltedDown) {
 
 // ---------------------------------------------------------------------------------------------------------------
 // Rendering.
-
-sim::GlContext& Gl() {
-  static sim::GlContext gl(sim::GlBackend::kOsmesa, 640, 480);
-  return gl;
-}
-
-// An RGB image as an uncompressed PNG (stored deflate blocks): enough for inspection, no image library needed.
-void WritePng(const std::string& path, const cv::Mat& rgb) {
-  ASSERT_EQ(rgb.type(), CV_8UC3);
-  std::vector<uint8_t> raw;
-  for (int r = 0; r < rgb.rows; ++r) {
-    raw.push_back(0);
-    raw.insert(raw.end(), rgb.ptr<uint8_t>(r), rgb.ptr<uint8_t>(r) + 3 * rgb.cols);
-  }
-  std::vector<uint8_t> z = {0x78, 0x01};
-  uint32_t a = 1, b = 0;
-  for (uint8_t c : raw) {
-    a = (a + c) % 65521;
-    b = (b + a) % 65521;
-  }
-  for (size_t off = 0; off < raw.size(); off += 65535) {
-    const uint16_t n = static_cast<uint16_t>(std::min<size_t>(65535, raw.size() - off));
-    z.push_back(off + n == raw.size() ? 1 : 0);
-    z.insert(z.end(), {static_cast<uint8_t>(n), static_cast<uint8_t>(n >> 8), static_cast<uint8_t>(~n),
-                       static_cast<uint8_t>(static_cast<uint16_t>(~n) >> 8)});
-    z.insert(z.end(), raw.begin() + off, raw.begin() + off + n);
-  }
-  const uint32_t adler = (b << 16) | a;
-  for (int s = 24; s >= 0; s -= 8) z.push_back(static_cast<uint8_t>(adler >> s));
-  std::ofstream out(path, std::ios::binary);
-  auto put32 = [&](uint32_t v) {
-    for (int s = 24; s >= 0; s -= 8) out.put(static_cast<char>(v >> s));
-  };
-  auto chunk = [&](const char* type, const std::vector<uint8_t>& data) {
-    put32(static_cast<uint32_t>(data.size()));
-    std::vector<uint8_t> td(type, type + 4);
-    td.insert(td.end(), data.begin(), data.end());
-    uint32_t crc = 0xFFFFFFFFu;
-    for (uint8_t c : td) {
-      crc ^= c;
-      for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    }
-    out.write(reinterpret_cast<const char*>(td.data()), static_cast<std::streamsize>(td.size()));
-    put32(~crc);
-  };
-  out.write("\x89PNG\r\n\x1a\n", 8);
-  std::vector<uint8_t> ihdr;
-  for (uint32_t v : {static_cast<uint32_t>(rgb.cols), static_cast<uint32_t>(rgb.rows)}) {
-    for (int s = 24; s >= 0; s -= 8) ihdr.push_back(static_cast<uint8_t>(v >> s));
-  }
-  ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0});
-  chunk("IHDR", ihdr);
-  chunk("IDAT", z);
-  chunk("IEND", {});
-  EXPECT_TRUE(out.good()) << path;
-}
 
 // Names of the geoms seen in a segmentation image, with their pixel counts.
 std::map<std::string, int> VisibleGeoms(const mjModel* m, const cv::Mat& seg) {
