@@ -336,7 +336,56 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   }
 
   // 3. The closed loop at the camera's rate.
-  control::MarkerDockingController law(c.docking.controller, X_base_marker_ref);
+  const DockingReference ref{X_base_marker_ref, X_base_camera_stated, stated_intrinsics};
+  if (auto bad = Dock(ref, hook, &res, &timer)) return fail(*bad);
+  auto& M = res.record.metrics;
+  const PlanarPose e = Relative(I.docked, res.final_pose);
+  if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+    M["attack_angle_deg"] = common::RadToDeg(res.cell.attack_angle_rad);
+    M["start_distance_m"] = res.cell.distance_m;
+    M["in_reference_failure_region"] = res.cell.in_reference_failure_region ? 1.0 : 0.0;
+    M["failure_outside_reference_region"] = (!res.success && !res.cell.in_reference_failure_region) ? 1.0 : 0.0;
+  } else {
+    FinishNavigationMetrics(&res);
+    M["nav_dock_success"] = res.nav_success && res.success ? 1.0 : 0.0;
+  }
+  const PlanarPose reference_offset = Relative(I.docked, docked_truth);
+  M["reference_pose_offset_m"] = std::hypot(reference_offset.x, reference_offset.y);
+
+  for (const auto& [stage, s] : timer.Stats()) res.record.timings.push_back({stage, s.count, s.mean_ms, s.p95_ms, s.max_ms});
+  res.record.completed = true;
+  res.record.sim_duration_s = world.time();
+  res.record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  nlohmann::json path_json = nlohmann::json::array();
+  for (size_t i = 0; i < res.truth.size(); i += 2) path_json.push_back({res.truth[i].x, res.truth[i].y, res.truth[i].yaw});
+  res.report.update(nlohmann::json{{"seed", seed},
+                {"completed", true},
+                {"attack_angle_deg", common::RadToDeg(res.cell.attack_angle_rad)},
+                {"distance_m", res.cell.distance_m},
+                {"repeat", res.cell.repeat},
+                {"in_reference_failure_region", res.cell.in_reference_failure_region},
+                {"outcome", res.outcome},
+                {"success", res.success},
+                {"position_error_mm", 1000.0 * M["dock_position_error_m"]},
+                {"yaw_error_deg", common::RadToDeg(std::abs(e.yaw))},
+                {"time_s", M["dock_time_s"]},
+                {"start", {res.start.x, res.start.y, res.start.yaw}},
+                {"final", {res.final_pose.x, res.final_pose.y, res.final_pose.yaw}},
+                {"path", path_json}});
+  if (c.task != MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
+    for (const char* k : {"attack_angle_deg", "distance_m", "repeat", "in_reference_failure_region"}) res.report.erase(k);
+  }
+  return res;
+}
+
+std::optional<std::string> MobileManipulatorRunner::Dock(const DockingReference& ref, const DockingFrameHook& hook,
+                                                         MobileManipulatorSeedResult* res, perception::StageTimer* timer) {
+  const auto& c = config_;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  sim::RenderedImages img;
+  perception::CameraCalibration cal;
+  control::MarkerDockingController law(c.docking.controller, ref.X_base_marker_ref);
   const double frame_dt = 1.0 / c.docking.rate_hz;
   const int steps_per_frame = std::max(1, static_cast<int>(std::lround(frame_dt / world.timestep())));
   std::array<double, control::kSwerveModuleCount> commanded{};
@@ -348,17 +397,17 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   const int max_frames = static_cast<int>(std::ceil(c.docking.controller.timeout_s * c.docking.rate_hz)) + 2;
   for (int frame = 0; frame < max_frames; ++frame) {
     const double t = world.time() - t0;
-    res.t.push_back(t);
-    res.truth.push_back(I.TrueBase());
+    res->t.push_back(t);
+    res->truth.push_back(I.TrueBase());
     std::optional<Eigen::Isometry3d> X_camera_marker;
     perception::MarkerPoseEstimate est;
     {
-      perception::StageTimer::ScopedStage s(&timer, "render_rgb");
+      perception::StageTimer::ScopedStage s(timer, "render_rgb");
       I.renderer->RenderRgbd(world, I.camera, &img);
     }
     {
-      perception::StageTimer::ScopedStage s(&timer, "marker_pose");
-      est = I.aruco->Estimate(img.rgb, stated_intrinsics, c.docking.marker_id);
+      perception::StageTimer::ScopedStage s(timer, "marker_pose");
+      est = I.aruco->Estimate(img.rgb, ref.stated_intrinsics, c.docking.marker_id);
     }
     if (est.found()) {
       X_camera_marker = est.X_camera_marker;
@@ -366,11 +415,11 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
       const Eigen::Isometry3d truth = cal.X_world_camera.inverse() * I.X_world_marker;
       marker_errors_mm.push_back(1000.0 * (truth.translation() - est.X_camera_marker.translation()).norm());
     }
-    res.marker_seen.push_back(est.found());
+    res->marker_seen.push_back(est.found());
     if (I.Collisions() > 0) ++collision_frames;
     {
-      perception::StageTimer::ScopedStage s(&timer, "control");
-      out = law.Update(t, X_camera_marker, X_base_camera_stated);
+      perception::StageTimer::ScopedStage s(timer, "control");
+      out = law.Update(t, X_camera_marker, ref.X_base_camera_stated);
     }
     spdlog::debug("docking t {:.2f} error ({:.4f}, {:.4f}, {:.3f} deg) bearing {:.2f} deg twist ({:.4f}, {:.4f}, {:.4f})", t,
                   out.error.x, out.error.y, common::RadToDeg(out.error.yaw), common::RadToDeg(out.bearing_error_rad),
@@ -396,9 +445,9 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
                     common::RadToDeg(commanded[3]), common::RadToDeg(measured[3].steer_angle_rad));
     }
     I.drive->Command(world, cmd.command);
-    perception::StageTimer::ScopedStage s(&timer, "physics");
+    perception::StageTimer::ScopedStage s(timer, "physics");
     for (int i = 0; i < steps_per_frame; ++i) {
-      if (auto bad = world.Step()) return fail("physics: " + *bad);
+      if (auto bad = world.Step()) return std::string("physics: " + *bad);
     }
   }
   // Stop, let the base come to rest, then score where it stands.
@@ -406,17 +455,17 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   for (int k = 0; k < control::kSwerveModuleCount; ++k) stop.modules[k].steer_angle_rad = commanded[k];
   I.drive->Command(world, stop);
   for (int i = 0; i < 250; ++i) {
-    if (auto bad = world.Step()) return fail("physics: " + *bad);
+    if (auto bad = world.Step()) return std::string("physics: " + *bad);
   }
-  res.final_pose = I.TrueBase();
-  res.outcome = control::ToString(out.state);
-  const PlanarPose e = Relative(I.docked, res.final_pose);
+  res->final_pose = I.TrueBase();
+  res->outcome = control::ToString(out.state);
+  const PlanarPose e = Relative(I.docked, res->final_pose);
   const double position_error = std::hypot(e.x, e.y);
   const bool docked = out.state == control::MarkerDockingController::State::kDocked;
-  res.success = docked && position_error <= c.docking.success_position_m && std::abs(e.yaw) <= c.docking.success_yaw_rad;
+  res->success = docked && position_error <= c.docking.success_position_m && std::abs(e.yaw) <= c.docking.success_yaw_rad;
 
-  auto& M = res.record.metrics;
-  M["dock_success"] = res.success ? 1.0 : 0.0;
+  auto& M = res->record.metrics;
+  M["dock_success"] = res->success ? 1.0 : 0.0;
   M["docked_reported"] = docked ? 1.0 : 0.0;
   M["marker_lost"] = out.state == control::MarkerDockingController::State::kMarkerLost ? 1.0 : 0.0;
   M["dock_timeout"] = out.state == control::MarkerDockingController::State::kTimeout ? 1.0 : 0.0;
@@ -424,19 +473,10 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   M["dock_longitudinal_error_m"] = e.x;
   M["dock_lateral_error_m"] = e.y;
   M["dock_yaw_error_deg"] = common::RadToDeg(std::abs(e.yaw));
-  M["dock_time_s"] = res.t.empty() ? 0.0 : res.t.back();
-  if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
-    M["attack_angle_deg"] = common::RadToDeg(res.cell.attack_angle_rad);
-    M["start_distance_m"] = res.cell.distance_m;
-    M["in_reference_failure_region"] = res.cell.in_reference_failure_region ? 1.0 : 0.0;
-    M["failure_outside_reference_region"] = (!res.success && !res.cell.in_reference_failure_region) ? 1.0 : 0.0;
-  } else {
-    FinishNavigationMetrics(&res);
-    M["nav_dock_success"] = res.nav_success && res.success ? 1.0 : 0.0;
-  }
+  M["dock_time_s"] = res->t.empty() ? 0.0 : res->t.back();
   double path = 0.0;
-  for (size_t i = 1; i < res.truth.size(); ++i) {
-    path += std::hypot(res.truth[i].x - res.truth[i - 1].x, res.truth[i].y - res.truth[i - 1].y);
+  for (size_t i = 1; i < res->truth.size(); ++i) {
+    path += std::hypot(res->truth[i].x - res->truth[i - 1].x, res->truth[i].y - res->truth[i - 1].y);
   }
   M["dock_path_length_m"] = path;
   M["collision_frames"] = collision_frames;
@@ -444,35 +484,9 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   for (double v : marker_errors_mm) sum += v;
   M["marker_position_error_mean_mm"] = marker_errors_mm.empty() ? NAN : sum / marker_errors_mm.size();
   int seen = 0;
-  for (bool b : res.marker_seen) seen += b;
-  M["marker_seen_share"] = res.marker_seen.empty() ? 0.0 : static_cast<double>(seen) / res.marker_seen.size();
-  const PlanarPose reference_offset = Relative(I.docked, docked_truth);
-  M["reference_pose_offset_m"] = std::hypot(reference_offset.x, reference_offset.y);
-
-  for (const auto& [stage, s] : timer.Stats()) res.record.timings.push_back({stage, s.count, s.mean_ms, s.p95_ms, s.max_ms});
-  res.record.completed = true;
-  res.record.sim_duration_s = world.time();
-  res.record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  nlohmann::json path_json = nlohmann::json::array();
-  for (size_t i = 0; i < res.truth.size(); i += 2) path_json.push_back({res.truth[i].x, res.truth[i].y, res.truth[i].yaw});
-  res.report.update(nlohmann::json{{"seed", seed},
-                {"completed", true},
-                {"attack_angle_deg", common::RadToDeg(res.cell.attack_angle_rad)},
-                {"distance_m", res.cell.distance_m},
-                {"repeat", res.cell.repeat},
-                {"in_reference_failure_region", res.cell.in_reference_failure_region},
-                {"outcome", res.outcome},
-                {"success", res.success},
-                {"position_error_mm", 1000.0 * position_error},
-                {"yaw_error_deg", common::RadToDeg(std::abs(e.yaw))},
-                {"time_s", M["dock_time_s"]},
-                {"start", {res.start.x, res.start.y, res.start.yaw}},
-                {"final", {res.final_pose.x, res.final_pose.y, res.final_pose.yaw}},
-                {"path", path_json}});
-  if (c.task != MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
-    for (const char* k : {"attack_angle_deg", "distance_m", "repeat", "in_reference_failure_region"}) res.report.erase(k);
-  }
-  return res;
+  for (bool b : res->marker_seen) seen += b;
+  M["marker_seen_share"] = res->marker_seen.empty() ? 0.0 : static_cast<double>(seen) / res->marker_seen.size();
+  return std::nullopt;
 }
 
 std::optional<std::string> MobileManipulatorRunner::Navigate(int seed, MobileManipulatorSeedResult* res,

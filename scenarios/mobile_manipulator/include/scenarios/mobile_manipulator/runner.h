@@ -17,6 +17,7 @@
 
 #include "common/occupancy_grid.h"
 #include "common/planar_pose.h"
+#include "perception/types.h"
 #include "scenarios/core/scenario_system.h"
 #include "scenarios/mobile_manipulator/config.h"
 
@@ -70,7 +71,17 @@ class MobileManipulatorRunner {
   const common::OccupancyGrid& planning_map() const;
 
  private:
+  // What the docking law works from: the marker pose recorded at the docked position through the stated camera.
+  struct DockingReference {
+    Eigen::Isometry3d X_base_marker_ref = Eigen::Isometry3d::Identity();
+    Eigen::Isometry3d X_base_camera_stated = Eigen::Isometry3d::Identity();
+    perception::CameraIntrinsics stated_intrinsics;
+  };
   void PrepareNavigation();
+  // The docking loop from where the robot stands until the law ends; stops the base and lets it come to rest, then
+  // sets res->final_pose, outcome, success and the dock_* metrics. An error string for an aborted run.
+  std::optional<std::string> Dock(const DockingReference& ref, const DockingFrameHook& hook,
+                                  MobileManipulatorSeedResult* res, perception::StageTimer* timer);
   // Drives from the seed's start to its pre-docking pose (res->nav_success); an error string for an aborted run.
   std::optional<std::string> Navigate(int seed, MobileManipulatorSeedResult* res, perception::StageTimer* timer);
   void FinishNavigationMetrics(MobileManipulatorSeedResult* res) const;
