@@ -9,4 +9,5 @@ testbed_add_scenario_system(NAME mobile_manipulator KIND mobile_manipulator FACT
     src/report_page.cc
     src/system.cc
     src/hand_eye_task.cc
+    src/fetch_part.cc
 )

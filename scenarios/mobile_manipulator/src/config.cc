@@ -136,7 +136,108 @@ void ReadHandEye(const std::string& path, Fields& f, HandEyeTaskConfig* h) {
   }
 }
 
+void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f, FetchPartConfig* p) {
+  if (!f.Has("fetch")) f.Fail("fetch", "required for task fetch_part");
+  Fields k(path, "fetch", f.Node("fetch"),
+           {"parts", "start_site", "table_site", "placement", "look_at_base", "views", "camera", "camera_site", "width",
+            "height", "contact_tolerance_mm", "undock_distance_m", "undock_speed_mps",
+            "arm_settle_s"});
+  const YAML::Node parts = k.Node("parts");
+  if (!parts.IsSequence() || parts.size() == 0) k.Fail("fetch.parts", "expected a non-empty list of parts");
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string at = "fetch.parts[" + std::to_string(i) + "]";
+    Fields q(path, at, parts[i], {"model", "runs", "symmetric"});
+    FetchPart part;
+    part.model = q.Required<std::string>("model");
+    part.model_file = (fs::path(models_dir) / "parts" / (part.model + ".xml")).string();
+    if (!fs::is_regular_file(part.model_file)) {
+      q.Fail(at + ".model", "unknown part '" + part.model + "' (no " + part.model_file + ")");
+    }
+    for (const auto& other : p->parts) {
+      if (other.model == part.model) q.Fail(at + ".model", "part '" + part.model + "' listed twice");
+    }
+    q.Optional("runs", &part.runs);
+    if (part.runs < 1) q.Fail(at + ".runs", "must be >= 1");
+    q.Optional("symmetric", &part.symmetric);
+    p->parts.push_back(part);
+  }
+  k.Optional("start_site", &p->start_site);
+  k.Optional("table_site", &p->table_site);
+  if (k.Has("placement")) {
+    Fields q(path, "fetch.placement", k.Node("placement"), {"center_m", "half_extent_m"});
+    if (q.Has("center_m")) {
+      const std::vector<double> v = NumberList(q, "center_m", 1.0);
+      if (v.size() != 2) q.Fail("fetch.placement.center_m", "expected [x, y] in the table-top frame, metres");
+      p->placement_x_m = v[0];
+      p->placement_y_m = v[1];
+    }
+    if (q.Has("half_extent_m")) {
+      const std::vector<double> v = NumberList(q, "half_extent_m", 1.0);
+      if (v.size() != 2 || v[0] < 0 || v[1] < 0) q.Fail("fetch.placement.half_extent_m", "expected [hx, hy] >= 0, metres");
+      p->placement_half_x_m = v[0];
+      p->placement_half_y_m = v[1];
+    }
+  }
+  if (k.Has("look_at_base")) {
+    const std::vector<double> v = NumberList(k, "look_at_base", 1.0);
+    if (v.size() != 3) k.Fail("fetch.look_at_base", "expected [x, y, z] in the docked base frame, metres");
+    p->look_at_base = Eigen::Vector3d(v[0], v[1], v[2]);
+    p->look_at_given = true;
+  }
+  if (k.Has("views")) {
+    const YAML::Node views = k.Node("views");
+    if (!views.IsSequence() || views.size() == 0) k.Fail("fetch.views", "expected a non-empty list of viewpoints");
+    p->views.clear();
+    for (size_t i = 0; i < views.size(); ++i) {
+      const std::string at = "fetch.views[" + std::to_string(i) + "]";
+      Fields q(path, at, views[i], {"distance_m", "elevation_deg", "azimuth_deg"});
+      ObservationView v;
+      v.distance_m = q.Positive("distance_m", v.distance_m);
+      q.Optional("elevation_deg", &v.elevation_rad);
+      if (q.Has("elevation_deg")) v.elevation_rad *= kDeg;
+      if (!(v.elevation_rad > 0 && v.elevation_rad <= M_PI / 2 + 1e-9)) q.Fail(at + ".elevation_deg", "must be in (0, 90]");
+      q.Optional("azimuth_deg", &v.azimuth_rad);
+      if (q.Has("azimuth_deg")) v.azimuth_rad *= kDeg;
+      p->views.push_back(v);
+    }
+  }
+  k.Optional("camera", &p->camera);
+  k.Optional("camera_site", &p->camera_site);
+  k.Optional("width", &p->width);
+  k.Optional("height", &p->height);
+  if (p->width < 16 || p->height < 16 || p->width > 1280 || p->height > 1024) {
+    k.Fail("fetch.width/height", "must be within 16..1280 x 16..1024 pixels");
+  }
+  p->contact_tolerance_m = k.Positive("contact_tolerance_mm", p->contact_tolerance_m * 1000.0) / 1000.0;
+  p->undock_distance_m = k.Positive("undock_distance_m", p->undock_distance_m);
+  p->undock_speed_mps = k.Positive("undock_speed_mps", p->undock_speed_mps);
+  p->arm_settle_s = k.NonNegative("arm_settle_s", p->arm_settle_s);
+}
+
 }  // namespace
+
+int FetchPartConfig::TotalRuns() const {
+  int n = 0;
+  for (const auto& p : parts) n += p.runs;
+  return n;
+}
+
+int FetchPartConfig::PartOfSeed(int seed) const {
+  const int total = TotalRuns();
+  if (parts.empty() || seed < 1) throw std::logic_error("PartOfSeed: no parts or seed < 1");
+  // Round-robin over the parts, skipping those whose runs are used up; beyond the total, the order repeats.
+  const int k = (seed - 1) % total;
+  std::vector<int> left;
+  for (const auto& p : parts) left.push_back(p.runs);
+  int n = 0;
+  for (;;) {
+    for (size_t i = 0; i < parts.size(); ++i) {
+      if (left[i] == 0) continue;
+      --left[i];
+      if (n++ == k) return static_cast<int>(i);
+    }
+  }
+}
 
 EnvelopeCell MobileManipulatorScenarioConfig::CellOfSeed(int seed) const {
   // The coarse grid first (CI), then the remaining cells, each in angle-major order; then repeats of the lot.
@@ -166,7 +267,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
   MobileManipulatorScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "mobile_manipulator",
                                  {"task", "robot", "swerve", "docking", "envelope", "navigation", "hand_eye", "calibration",
-                                  "seeds", "ci_seeds"});
+                                  "seeds", "ci_seeds", "fetch"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
 
@@ -177,11 +278,18 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     c.task = MobileManipulatorScenarioConfig::Task::kNavDock;
   } else if (task == "hand_eye_calibration") {
     c.task = MobileManipulatorScenarioConfig::Task::kHandEyeCalibration;
+  } else if (task == "fetch_part") {
+    c.task = MobileManipulatorScenarioConfig::Task::kFetchPart;
   } else {
-    f.Fail("task", "unknown task '" + task + "' (expected one of: dock_envelope, nav_dock, hand_eye_calibration)");
+    f.Fail("task", "unknown task '" + task +
+                       "' (expected one of: dock_envelope, nav_dock, hand_eye_calibration, fetch_part)");
   }
+  const bool fetch_task = c.task == MobileManipulatorScenarioConfig::Task::kFetchPart;
   const bool hand_eye_task = c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration;
-  if (!hand_eye_task && f.Has("hand_eye")) f.Fail("hand_eye", "only for task hand_eye_calibration");
+  if (!hand_eye_task && !fetch_task && f.Has("hand_eye")) {
+    f.Fail("hand_eye", "only for tasks hand_eye_calibration and fetch_part");
+  }
+  if (!fetch_task && f.Has("fetch")) f.Fail("fetch", "only for task fetch_part");
   const bool envelope_task = c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope;
 
   if (f.Has("robot")) {
@@ -239,8 +347,8 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
 
   auto& e = c.envelope;
   if (!envelope_task && f.Has("envelope")) f.Fail("envelope", "only for task dock_envelope");
-  if (!(c.task == MobileManipulatorScenarioConfig::Task::kNavDock) && f.Has("navigation")) {
-    f.Fail("navigation", "only for task nav_dock");
+  if (!(c.task == MobileManipulatorScenarioConfig::Task::kNavDock) && !fetch_task && f.Has("navigation")) {
+    f.Fail("navigation", "only for tasks nav_dock and fetch_part");
   }
   if (envelope_task) {
     if (f.Has("seeds") || f.Has("ci_seeds")) f.Fail("seeds", "task dock_envelope runs one seed per envelope cell");
@@ -272,11 +380,23 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     c.seeds = static_cast<int>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
     c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
   } else {
-    file.ReadSeeds(&c.seeds, &c.ci_seeds);
-    if (hand_eye_task) {
+    if (fetch_task) {
+      // One seed per run of Table 2's split; the CI form runs the first ci_seeds (one of each part first).
+      ReadFetch(path, c.models_dir, f, &c.fetch);
+      if (f.Has("seeds")) f.Fail("seeds", "task fetch_part runs one seed per part run (fetch.parts[].runs)");
+      c.seeds = c.fetch.TotalRuns();
+      c.ci_seeds = c.seeds;
+      f.Optional("ci_seeds", &c.ci_seeds);
+      if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..the total runs");
       ReadHandEye(path, f, &c.hand_eye);
-    } else {
       ReadNavigation(path, f, &c.navigation);
+    } else {
+      file.ReadSeeds(&c.seeds, &c.ci_seeds);
+      if (hand_eye_task) {
+        ReadHandEye(path, f, &c.hand_eye);
+      } else {
+        ReadNavigation(path, f, &c.navigation);
+      }
     }
   }
   c.criteria = yaml_detail::ReadCriteria(f, "criteria");

@@ -135,6 +135,7 @@ HandEyeTaskResult RunHandEyeCalibrationTask(sim::World& world, sim::OffscreenRen
     for (int j = 0; j < 6; ++j) offset[j] = config.joint_offset_sigma_rad * n(rng);
   }
   arm.SetJointOffsets(offset);
+  result.joint_offsets = offset;
 
   // 1. The torso at the task's pose (set at rest, then held by its servos), the arm where it stood.
   for (const auto& [joint, value] : {std::pair<std::string, double>{p + "torso_lift", config.torso_lift_m},
@@ -231,6 +232,7 @@ HandEyeTaskResult RunHandEyeCalibrationTask(sim::World& world, sim::OffscreenRen
     view_reports.push_back(vr);
   }
 
+  result.q_commanded = q;
   // 4. Eq. 5: the joint optimisation.
   perception::HandEyeConfig solver = config.solver;
   solver.board = config.board;
@@ -268,6 +270,7 @@ HandEyeTaskResult RunHandEyeCalibrationTask(sim::World& world, sim::OffscreenRen
   M["pattern_translation_error_mm"] =
       1000.0 * (cal.X_base_pattern.translation() - X_base_pattern_true.translation()).norm();
   M["pattern_rotation_error_mrad"] = 1000.0 * AngleBetween(cal.X_base_pattern.linear(), X_base_pattern_true.linear());
+  result.X_flange_camera = cal.X_flange_camera;
   M["consistency_translation_mm"] = 1000.0 * cal.mean_pattern_translation_error_m;
   M["consistency_rotation_mrad"] = 1000.0 * cal.mean_pattern_rotation_error_rad;
   M["reprojection_rms_px"] = cal.rms_reprojection_px;

@@ -1,4 +1,5 @@
 #include "scenarios/mobile_manipulator/runner.h"
+#include "runner_impl.h"
 
 #include <chrono>
 #include <cmath>
@@ -29,81 +30,7 @@
 #include "sim/world.h"
 
 namespace scenarios {
-namespace {
-
 namespace fs = std::filesystem;
-using common::PlanarPose;
-using detail::StreamSeed;
-
-PlanarPose PlanarOf(const Eigen::Isometry3d& X) {
-  const Eigen::Vector3d x = X.linear().col(0);
-  return {X.translation().x(), X.translation().y(), std::atan2(x.y(), x.x())};
-}
-
-// `p` expressed in the frame of `frame` (both planar, world).
-PlanarPose Relative(const PlanarPose& frame, const PlanarPose& p) {
-  const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
-  const double dx = p.x - frame.x, dy = p.y - frame.y;
-  return {c * dx + s * dy, -s * dx + c * dy, common::AngleDiff(p.yaw, frame.yaw)};
-}
-
-}  // namespace
-
-struct MobileManipulatorRunner::Impl {
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::OffscreenRenderer> renderer;
-  std::unique_ptr<sim::SimulatedSwerveDrive> drive;
-  std::unique_ptr<perception::ArucoMarkerPoseEstimator> aruco;
-  std::unique_ptr<control::SwerveKinematics> kinematics;
-  std::string robot;
-  int camera = -1, base_site = -1, marker_site = -1, dock_site = -1;
-  Eigen::Isometry3d X_world_marker = Eigen::Isometry3d::Identity();
-  PlanarPose docked;
-  // The docking camera's optical frame in the base frame as the model mounts it (the robot's drawings).
-  Eigen::Isometry3d X_base_camera_nominal = Eigen::Isometry3d::Identity();
-  std::vector<int> robot_geoms;
-  std::vector<int> floor;  // the geoms the wheels may touch
-
-  // Contacts of the robot with anything but the floor: a collision.
-  int Collisions() const { return world->ContactsAgainst(robot_geoms, floor); }
-
-  // Task nav_dock.
-  common::OccupancyGrid recorded_map, planning_map;
-  control::CostMap costmap;
-  std::vector<std::unique_ptr<sim::SimulatedLaser>> lasers;
-  std::vector<PlanarPose> X_base_laser;  // the lasers' mountings on the base (the robot's drawings)
-  std::vector<int> start_cells;          // costmap cells a seed may start on
-  // Task hand_eye_calibration: the wrist camera's renderer.
-  std::unique_ptr<sim::OffscreenRenderer> wrist_renderer;
-
-  PlanarPose TrueBase() const { return PlanarOf(world->SitePose(base_site)); }
-
-  // The base pose that puts the docking camera at `distance` from the marker on the ray at `angle` from the marker's
-  // normal, looking at the marker.
-  PlanarPose FacingMarker(double angle, double distance) const {
-    const Eigen::Vector3d m = X_world_marker.translation();
-    Eigen::Vector2d normal = X_world_marker.linear().col(2).head<2>();
-    normal.normalize();
-    const Eigen::Vector2d ray = Eigen::Rotation2Dd(angle) * normal;
-    const Eigen::Vector2d cam = m.head<2>() + distance * ray;
-    const Eigen::Vector3d axis = X_base_camera_nominal.linear().col(2);  // optical axis in the base frame
-    const double yaw = std::atan2(-ray.y(), -ray.x()) - std::atan2(axis.y(), axis.x());
-    const Eigen::Vector2d base = cam - Eigen::Rotation2Dd(yaw) * X_base_camera_nominal.translation().head<2>();
-    return {base.x(), base.y(), common::WrapAngle(yaw)};
-  }
-
-  // Places the robot at rest at `pose`, wheels straight, and lets it settle on its wheels.
-  std::optional<std::string> Place(const PlanarPose& pose) {
-    world->Reset();
-    world->SetFreeBodyPose(robot, pose);
-    world->Forward();
-    drive->Command(*world, control::SwerveCommand{});
-    for (int i = 0; i < 150; ++i) {
-      if (auto bad = world->Step()) return "settling on the wheels: " + *bad;
-    }
-    return std::nullopt;
-  }
-};
 
 MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenarioConfig& config, sim::GlContext& gl)
     : impl_(std::make_unique<Impl>()), config_(config) {
@@ -116,6 +43,7 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   robot.name = c.robot;
   robot.model_file = (fs::path(c.models_dir) / "robots" / (c.robot_model + ".xml")).string();
   spec.articulated.push_back(robot);
+  for (const auto& part : c.fetch.parts) spec.static_objects.push_back({part.model, part.model_file});
   I.world = std::make_unique<sim::World>(spec);
   sim::World& world = *I.world;
   world.FreeJointOf(c.robot);
@@ -182,8 +110,12 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
                         "marker " + std::to_string(c.docking.marker_id) + " (" + c.docking.dictionary +
                             ") not seen by " + c.docking.camera + " from the docked pose: " + seen.message);
   }
-  if (c.task == MobileManipulatorScenarioConfig::Task::kNavDock) PrepareNavigation();
-  if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
+  if (c.task == MobileManipulatorScenarioConfig::Task::kNavDock ||
+      c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) {
+    PrepareNavigation();
+  }
+  if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration ||
+      c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) {
     const auto& h = c.hand_eye;
     need(world.FindCamera(prefix + h.camera), "camera '" + prefix + h.camera + "'", "hand_eye.camera");
     need(world.FindSite(h.pattern_site), "site '" + h.pattern_site + "'", "hand_eye.pattern_site");
@@ -192,6 +124,7 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
     }
     I.wrist_renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), h.width, h.height);
   }
+  if (c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) PrepareFetch(gl);
 }
 
 void MobileManipulatorRunner::PrepareNavigation() {
@@ -261,6 +194,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     return res;
   };
 
+  if (c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) return RunFetchPart(seed, hook);
   if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
     // Docked at the workstation, the wrist camera is calibrated on the chessboard (paper 002, Eq. 2-5).
     if (auto bad = I.Place(I.docked)) return fail(*bad);
@@ -297,17 +231,9 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
 
   // What perception is told about the docking camera this seed (the reference is recorded through it too).
   const CalibrationError calibration_error = DrawCalibrationError(c.calibration_error, StreamSeed(seed, 0, 7));
-  const Eigen::Isometry3d X_base_camera_stated = StatedPose(I.X_base_camera_nominal, calibration_error);
-
   // 1. The reference: the marker pose seen from the docked position, recorded once per seed.
-  if (auto bad = I.Place(I.docked)) return fail(*bad);
-  sim::RenderedImages img;
-  perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.camera, c.docking.width, c.docking.height);
-  const perception::CameraIntrinsics stated_intrinsics = StatedIntrinsics(cal.intrinsics, calibration_error);
-  I.renderer->RenderRgbd(world, I.camera, &img);
-  const auto reference = I.aruco->Estimate(img.rgb, stated_intrinsics, c.docking.marker_id);
-  if (!reference.found()) return fail("reference: marker not seen from the docked pose: " + reference.message);
-  const Eigen::Isometry3d X_base_marker_ref = X_base_camera_stated * reference.X_camera_marker;
+  DockingReference ref;
+  if (auto bad = RecordReference(calibration_error, &ref)) return fail(*bad);
   const PlanarPose docked_truth = I.TrueBase();  // where the robot stood when the reference was recorded
 
   if (c.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
@@ -336,7 +262,6 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   }
 
   // 3. The closed loop at the camera's rate.
-  const DockingReference ref{X_base_marker_ref, X_base_camera_stated, stated_intrinsics};
   if (auto bad = Dock(ref, hook, &res, &timer)) return fail(*bad);
   auto& M = res.record.metrics;
   const PlanarPose e = Relative(I.docked, res.final_pose);
@@ -376,6 +301,24 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     for (const char* k : {"attack_angle_deg", "distance_m", "repeat", "in_reference_failure_region"}) res.report.erase(k);
   }
   return res;
+}
+
+std::optional<std::string> MobileManipulatorRunner::RecordReference(const CalibrationError& calibration_error,
+                                                                    DockingReference* ref) {
+  const auto& c = config_;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  ref->X_base_camera_stated = StatedPose(I.X_base_camera_nominal, calibration_error);
+  if (auto bad = I.Place(I.docked)) return bad;
+  sim::RenderedImages img;
+  const perception::CameraCalibration cal =
+      sim::CameraCalibrationOf(world, I.camera, c.docking.width, c.docking.height);
+  ref->stated_intrinsics = StatedIntrinsics(cal.intrinsics, calibration_error);
+  I.renderer->RenderRgbd(world, I.camera, &img);
+  const auto reference = I.aruco->Estimate(img.rgb, ref->stated_intrinsics, c.docking.marker_id);
+  if (!reference.found()) return "reference: marker not seen from the docked pose: " + reference.message;
+  ref->X_base_marker_ref = ref->X_base_camera_stated * reference.X_camera_marker;
+  return std::nullopt;
 }
 
 std::optional<std::string> MobileManipulatorRunner::Dock(const DockingReference& ref, const DockingFrameHook& hook,
@@ -494,10 +437,8 @@ std::optional<std::string> MobileManipulatorRunner::Navigate(int seed, MobileMan
   const auto& c = config_;
   const auto& n = c.navigation;
   auto& I = *impl_;
-  sim::World& world = *I.world;
   std::mt19937_64 rng(StreamSeed(seed, 0, 11));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  std::normal_distribution<double> normal(0.0, 1.0);
 
   // Start: a clear cell of the map, any heading. Goal: the pre-docking pose on a ray from the station.
   const int cell = I.start_cells[static_cast<size_t>(u01(rng) * I.start_cells.size()) % I.start_cells.size()];
@@ -507,39 +448,61 @@ std::optional<std::string> MobileManipulatorRunner::Navigate(int seed, MobileMan
   res->predock_goal = I.FacingMarker(angle, n.predock_distance_m);
   if (auto bad = I.Place(res->start)) return bad;
   if (I.Collisions() > 0) return "the start pose collides with the scene";
+  NavigationState nav = StartLocalisation(seed, &rng);
+  return DriveTo(res->predock_goal, &nav, res, timer);
+}
 
+MobileManipulatorRunner::NavigationState MobileManipulatorRunner::StartLocalisation(int seed, std::mt19937_64* rng) {
+  const auto& n = config_.navigation;
+  auto& I = *impl_;
+  std::normal_distribution<double> normal(0.0, 1.0);
   // What the operator tells AMCL, and the wheel odometry that moves it.
   const PlanarPose truth0 = I.TrueBase();
-  const PlanarPose told{truth0.x + n.initial_error_m * normal(rng), truth0.y + n.initial_error_m * normal(rng),
-                        common::WrapAngle(truth0.yaw + n.initial_error_rad * normal(rng))};
+  const PlanarPose told{truth0.x + n.initial_error_m * normal(*rng), truth0.y + n.initial_error_m * normal(*rng),
+                        common::WrapAngle(truth0.yaw + n.initial_error_rad * normal(*rng))};
   perception::LaserLocalizationConfig lc = n.localization;
   lc.seed = StreamSeed(seed, 0, 12);
-  perception::LaserLocalizer amcl(I.recorded_map, lc);
-  amcl.InitializeGaussian(told, Eigen::Vector3d(std::max(n.initial_error_m, 0.05), std::max(n.initial_error_m, 0.05),
-                                                std::max(n.initial_error_rad, 0.02)));
-  control::SwerveOdometry odometry(*I.kinematics);
-  odometry.Reset();
-  std::mt19937_64 laser_rng(StreamSeed(seed, 0, 13));
+  NavigationState nav;
+  nav.amcl = std::make_unique<perception::LaserLocalizer>(I.recorded_map, lc);
+  nav.amcl->InitializeGaussian(told, Eigen::Vector3d(std::max(n.initial_error_m, 0.05), std::max(n.initial_error_m, 0.05),
+                                                     std::max(n.initial_error_rad, 0.02)));
+  nav.odometry = std::make_unique<control::SwerveOdometry>(*I.kinematics);
+  nav.odometry->Reset();
+  nav.laser_rng.seed(StreamSeed(seed, 0, 13));
+  return nav;
+}
+
+std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& goal, NavigationState* nav,
+                                                            MobileManipulatorSeedResult* res,
+                                                            perception::StageTimer* timer) {
+  const auto& c = config_;
+  const auto& n = c.navigation;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  perception::LaserLocalizer& amcl = *nav->amcl;
+  control::SwerveOdometry& odometry = *nav->odometry;
+  std::mt19937_64& laser_rng = nav->laser_rng;
+  res->nav_success = false;
 
   control::DijkstraPlanner planner(n.planner);
   control::PathFollower follower(n.follower);
   {
     const PlanarPose est = amcl.Estimate().pose;
     const control::PlanResult plan =
-        planner.Plan(I.costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(res->predock_goal.x, res->predock_goal.y));
+        planner.Plan(I.costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(goal.x, goal.y));
     if (!plan.ok()) {
       res->report["nav_outcome"] = "no path: " + control::StatusName(plan.status);
       return std::nullopt;
     }
     res->planned_path = plan.path;
     res->record.metrics["nav_planned_length_m"] = plan.length_m;
-    follower.SetPath(plan.path, res->predock_goal.yaw);
+    follower.SetPath(plan.path, goal.yaw);
   }
 
   const double dt = 1.0 / n.control_rate_hz;
   const int steps = std::max(1, static_cast<int>(std::lround(dt / world.timestep())));
   const int laser_every = std::max(1, static_cast<int>(std::lround(n.control_rate_hz / n.laser_rate_hz)));
-  std::array<double, control::kSwerveModuleCount> commanded{};
+  std::array<double, control::kSwerveModuleCount>& commanded = nav->commanded;
   const double t0 = world.time();
   PlanarPose last_odom = odometry.pose();
   double closest = std::numeric_limits<double>::infinity();

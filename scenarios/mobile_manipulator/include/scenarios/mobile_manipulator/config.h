@@ -91,8 +91,53 @@ struct NavigationConfig {
   double timeout_s = 120.0;
 };
 
+// One part of the fetch_part task: a model under models/parts/ and how many runs use it (paper 002, Table 2).
+struct FetchPart {
+  std::string model;       // models/parts/<model>.xml; its instance in the scene has the same name
+  std::string model_file;  // resolved path
+  int runs = 1;
+  bool symmetric = false;  // rotationally symmetric about the model's z: scored with ADD-S (paper: bold in Table 1)
+};
+
+// A viewpoint of the estimate skill: the wrist camera's optical axis points at the taught part area from this
+// distance, `elevation` below the horizontal, its horizontal part heading `azimuth` in the docked base frame
+// (counter-clockwise about the vertical; 0: looking along the base's +x). Image up points along the heading.
+struct ObservationView {
+  double distance_m = 0.45;
+  double elevation_rad = 70.0 * 3.14159265358979323846 / 180.0;
+  double azimuth_rad = 0.0;
+};
+
+// The whole operation (paper 002, Sec. 4, Table 2): from the charging spot, navigate to the workstation, dock,
+// calibrate the wrist camera, estimate the part's pose from the wrist camera's RGB-D, touch its centroid, retract and
+// undock; sequenced by the behaviour. Seeds run the parts in a round-robin order (each part's runs as in Table 2),
+// so the first seeds are one of each part.
+struct FetchPartConfig {
+  std::vector<FetchPart> parts;
+  std::string start_site = "charging_pose";  // where the robot stands at the start (docked at its charging spot)
+  std::string table_site = "part_table_top";  // the table top's centre (ground truth: placing the part, scoring)
+  // The part's origin is placed uniformly in this rectangle of the table-top frame, at a uniform yaw.
+  double placement_x_m = -0.25, placement_y_m = -0.05;
+  double placement_half_x_m = 0.08, placement_half_y_m = 0.06;
+  // The taught part area, in the docked base frame (the operator's teach-in: where parts lie when docked).
+  Eigen::Vector3d look_at_base = Eigen::Vector3d::Zero();
+  bool look_at_given = false;  // otherwise the placement rectangle's centre seen from the true docked pose
+  std::vector<ObservationView> views = {ObservationView{}};
+  std::string camera = "wrist_tof";
+  std::string camera_site = "wrist_tof_optical";
+  int width = 640, height = 480;  // the calibration's size: the intrinsics it measured hold
+  double contact_tolerance_m = 0.010;  // grasp-centroid contact: fingertip midpoint within this of the true centroid
+  double undock_distance_m = 0.8;      // the undock skill backs off this far (odometry)
+  double undock_speed_mps = 0.2;
+  double arm_settle_s = 0.3;  // after the arm reaches an observation pose, before the image
+
+  // The part seed k (1-based) runs: round-robin over the parts, skipping those whose runs are used up.
+  int PartOfSeed(int seed) const;
+  int TotalRuns() const;
+};
+
 struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
-  enum class Task { kDockEnvelope, kNavDock, kHandEyeCalibration };
+  enum class Task { kDockEnvelope, kNavDock, kHandEyeCalibration, kFetchPart };
   Task task = Task::kDockEnvelope;
   std::string robot_model = "aimm";  // models/robots/<model>.xml
   std::string robot = "aimm";        // its instance name in the scene
@@ -102,7 +147,9 @@ struct MobileManipulatorScenarioConfig : yaml_detail::ScenarioHead {
   DockingTaskConfig docking;
   EnvelopeConfig envelope;  // task dock_envelope
   NavigationConfig navigation;  // task nav_dock
-  HandEyeTaskConfig hand_eye;   // task hand_eye_calibration (the robot docked at docking.docked_pose_site)
+  HandEyeTaskConfig hand_eye;   // task hand_eye_calibration (the robot docked at docking.docked_pose_site), and
+                                // fetch_part's calibrate skill
+  FetchPartConfig fetch;        // task fetch_part
   CalibrationErrorConfig calibration_error;  // of the docking camera (it cancels: the reference is recorded with it)
   std::vector<CriterionConfig> criteria;
 

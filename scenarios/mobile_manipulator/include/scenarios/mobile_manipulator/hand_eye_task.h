@@ -82,6 +82,12 @@ struct HandEyeTaskResult {
   // Per view: planned flange pose reachable, its commanded joints (q_rad), detected, the corner order's source, the residual of its corners at
   // the solution (px); and the solver's message.
   nlohmann::json report;
+  // For the skills that follow (fetch_part): the estimated flange-camera transform (valid when completed), the arm's
+  // hidden encoder offsets this run drew (the robot's kinematic error, which stays with the robot) and the commanded
+  // joints the arm stands at.
+  Eigen::Isometry3d X_flange_camera = Eigen::Isometry3d::Identity();
+  control::JointVector joint_offsets = control::JointVector::Zero();
+  control::JointVector q_commanded = control::JointVector::Zero();
 };
 
 // Sees each wrist-camera frame as rendered (RGB, before the pixel noise), e.g. to write a few for inspection.

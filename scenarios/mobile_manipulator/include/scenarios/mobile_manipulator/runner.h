@@ -5,7 +5,11 @@
 // only to place the robot and to score.
 #pragma once
 
+#include <array>
 #include <functional>
+#include <map>
+#include <stdexcept>
+#include <random>
 #include <memory>
 #include <optional>
 #include <string>
@@ -19,6 +23,9 @@
 #include "common/planar_pose.h"
 #include "perception/types.h"
 #include "scenarios/core/scenario_system.h"
+#include "control/joint_trajectory.h"
+#include "control/swerve_odometry.h"
+#include "perception/laser_localization.h"
 #include "scenarios/mobile_manipulator/config.h"
 
 namespace sim {
@@ -55,6 +62,7 @@ class MobileManipulatorSeedResult : public SeedResult {
   std::vector<common::PlanarPose> nav_truth, nav_estimate;
   bool nav_success = false;
   nlohmann::json report;  // per-seed block of the report page
+  std::string part;       // task fetch_part: the part this run fetches
 };
 
 class MobileManipulatorRunner {
@@ -77,7 +85,40 @@ class MobileManipulatorRunner {
     Eigen::Isometry3d X_base_camera_stated = Eigen::Isometry3d::Identity();
     perception::CameraIntrinsics stated_intrinsics;
   };
+  // Localisation state carried across the navigation of one run (AMCL, odometry, the lasers' noise stream).
+  struct NavigationState {
+    std::unique_ptr<perception::LaserLocalizer> amcl;
+    std::unique_ptr<control::SwerveOdometry> odometry;
+    std::mt19937_64 laser_rng;
+    std::array<double, control::kSwerveModuleCount> commanded{};  // the modules' last steering commands
+  };
   void PrepareNavigation();
+  // The docking reference: the robot placed at the docked pose, the marker seen through the stated camera.
+  std::optional<std::string> RecordReference(const CalibrationError& calibration_error, DockingReference* ref);
+
+  // Task fetch_part (fetch_part.cc): the skills the behaviour sequences, each returning its outcome. A run that cannot
+  // go on (physics, a broken precondition) throws SkillAbort.
+  struct SkillAbort : std::runtime_error {
+    using std::runtime_error::runtime_error;
+  };
+  struct FetchRun;
+  void PrepareFetch(sim::GlContext& gl);
+  MobileManipulatorSeedResult RunFetchPart(int seed, const DockingFrameHook& hook);
+  // The flange pose (arm base frame) that puts the wrist camera at viewpoint `view`, through `X_flange_camera`.
+  Eigen::Isometry3d ViewFlangePose(size_t view, const Eigen::Isometry3d& X_flange_camera) const;
+  std::optional<std::string> MoveArm(FetchRun* run, const control::JointVector& q_goal, double* motion_s);
+  std::string SkillNavigate(FetchRun* run, MobileManipulatorSeedResult* res);
+  std::string SkillDock(FetchRun* run, MobileManipulatorSeedResult* res);
+  std::string SkillUndock(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
+  std::string SkillCalibrate(FetchRun* run, MobileManipulatorSeedResult* res);
+  std::string SkillEstimate(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
+  std::string SkillGrasp(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
+  // AMCL told the true pose plus the operator's error (drawn from rng), odometry at zero.
+  NavigationState StartLocalisation(int seed, std::mt19937_64* rng);
+  // Plans on the costmap from AMCL's estimate and follows the path to `goal` (res->nav_success when it arrives); the
+  // nav_* metrics of this leg. An error string for an aborted run.
+  std::optional<std::string> DriveTo(const common::PlanarPose& goal, NavigationState* nav,
+                                     MobileManipulatorSeedResult* res, perception::StageTimer* timer);
   // The docking loop from where the robot stands until the law ends; stops the base and lets it come to rest, then
   // sets res->final_pose, outcome, success and the dock_* metrics. An error string for an aborted run.
   std::optional<std::string> Dock(const DockingReference& ref, const DockingFrameHook& hook,
