@@ -7,6 +7,7 @@
 
 #include "control/planar_controller.h"
 #include "scenarios/core/yaml_fields.h"
+#include "scenarios/mobile_manipulator/behaviour_config.h"
 #include "scenarios/mobile_manipulator/scoring.h"
 
 namespace scenarios {
@@ -141,7 +142,7 @@ void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f
   Fields k(path, "fetch", f.Node("fetch"),
            {"parts", "start_site", "table_site", "placement", "look_at_base", "views", "camera", "camera_site", "width",
             "height", "contact_tolerance_mm", "undock_distance_m", "undock_speed_mps",
-            "arm_settle_s"});
+            "arm_settle_s", "depth_noise", "specular", "pose", "touch"});
   const YAML::Node parts = k.Node("parts");
   if (!parts.IsSequence() || parts.size() == 0) k.Fail("fetch.parts", "expected a non-empty list of parts");
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -212,6 +213,50 @@ void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f
   p->undock_distance_m = k.Positive("undock_distance_m", p->undock_distance_m);
   p->undock_speed_mps = k.Positive("undock_speed_mps", p->undock_speed_mps);
   p->arm_settle_s = k.NonNegative("arm_settle_s", p->arm_settle_s);
+  p->depth_noise.kind = sim::DepthNoiseKind::kTimeOfFlight;
+  if (k.Has("depth_noise")) {
+    const std::string kind = k.Required<std::string>("depth_noise");
+    try {
+      p->depth_noise.kind = sim::ParseDepthNoiseKind(kind);
+    } catch (const std::invalid_argument& e) {
+      k.Fail("fetch.depth_noise", e.what());
+    }
+  }
+  if (k.Has("specular")) {
+    Fields q(path, "fetch.specular", k.Node("specular"), {"enabled", "multipath_bias_mm"});
+    q.Optional("enabled", &p->specular_enabled);
+    p->specular.multipath_bias_m = q.NonNegative("multipath_bias_mm", p->specular.multipath_bias_m * 1000.0) / 1000.0;
+  }
+  try {
+    sim::ValidateSpecularDepthConfig(p->specular);
+  } catch (const std::invalid_argument& e) {
+    k.Fail("fetch.specular", e.what());
+  }
+  if (k.Has("pose")) {
+    Fields q(path, "fetch.pose", k.Node("pose"), {"voxel_mm", "min_fitness", "max_rmse_mm", "global_max_iterations"});
+    p->pose.voxel_m = q.Positive("voxel_mm", p->pose.voxel_m * 1000.0) / 1000.0;
+    p->pose.min_fitness = q.Rate("min_fitness", p->pose.min_fitness);
+    p->pose.max_rmse_m = q.Positive("max_rmse_mm", p->pose.max_rmse_m * 1000.0) / 1000.0;
+    q.Optional("global_max_iterations", &p->pose.global_max_iterations);
+  }
+  try {
+    p->pose.Validate();
+  } catch (const std::invalid_argument& e) {
+    k.Fail("fetch.pose", e.what());
+  }
+  if (k.Has("touch")) {
+    Fields q(path, "fetch.touch", k.Node("touch"),
+             {"approach_height_m", "precontact_height_m", "retreat_height_m", "clearance_mm"});
+    p->touch.approach_height_m = q.Positive("approach_height_m", p->touch.approach_height_m);
+    p->touch.precontact_height_m = q.Positive("precontact_height_m", p->touch.precontact_height_m);
+    p->touch.retreat_height_m = q.Positive("retreat_height_m", p->touch.retreat_height_m);
+    p->touch.clearance_m = q.NonNegative("clearance_mm", p->touch.clearance_m * 1000.0) / 1000.0;
+  }
+  try {
+    p->touch.Validate();
+  } catch (const std::invalid_argument& e) {
+    k.Fail("fetch.touch", e.what());
+  }
 }
 
 }  // namespace
@@ -267,7 +312,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
   MobileManipulatorScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "mobile_manipulator",
                                  {"task", "robot", "swerve", "docking", "envelope", "navigation", "hand_eye", "calibration",
-                                  "seeds", "ci_seeds", "fetch"});
+                                  "seeds", "ci_seeds", "fetch", "behaviour"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
 
@@ -390,6 +435,28 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
       if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..the total runs");
       ReadHandEye(path, f, &c.hand_eye);
       ReadNavigation(path, f, &c.navigation);
+      if (!f.Has("behaviour")) f.Fail("behaviour", "required for task fetch_part (the state machine over the skills)");
+      c.fetch.behaviour = LoadBehaviour(f.Node("behaviour"), path, "behaviour", control::AimmSkillCatalogue());
+      // The grasp works from the calibration the calibrate skill estimated: an estimate needs one before it.
+      bool calibrates = false, estimates = false;
+      for (const auto& st : c.fetch.behaviour.states) {
+        calibrates |= st.skill == "calibrate";
+        estimates |= st.skill == "estimate";
+      }
+      if (estimates && !calibrates) {
+        f.Fail("behaviour.states", "an estimate state needs a calibrate state (the wrist camera's mount is estimated, never "
+                                   "taken from the simulator)");
+      }
+      for (size_t i = 0; i < c.fetch.behaviour.states.size(); ++i) {
+        const auto& st = c.fetch.behaviour.states[i];
+        if (st.skill == "estimate" && st.params.count("view")) {
+          const double v = st.params.at("view");
+          if (v < 0 || v != std::floor(v) || v >= static_cast<double>(c.fetch.views.size())) {
+            f.Fail("behaviour.states[" + std::to_string(i) + "].params.view",
+                   "no viewpoint " + std::to_string(v) + " (fetch.views has " + std::to_string(c.fetch.views.size()) + ")");
+          }
+        }
+      }
     } else {
       file.ReadSeeds(&c.seeds, &c.ci_seeds);
       if (hand_eye_task) {

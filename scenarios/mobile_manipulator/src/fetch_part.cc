@@ -11,20 +11,28 @@
 #include <spdlog/spdlog.h>
 
 #include "control/joint_move.h"
+#include "control/skill_state_machine.h"
+#include "control/touch_centroid_skill.h"
 #include "control/ur5_kinematics.h"
+#include "perception/part_pose_estimator.h"
+#include "perception/pose_error.h"
 #include "perception/stage_timer.h"
 #include "runner_impl.h"
 #include "scenarios/core/scenario_error.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/instance_geometry.h"
 #include "sim/simulated_arm.h"
+#include "sim/specular_depth_model.h"
 
 namespace scenarios {
 namespace {
 
 // Independent random streams of a fetch_part run (StreamSeed's `stream` argument; the docking and navigation tasks
 // use 7 and 11-13, the hand-eye task its own seed).
-enum FetchStream : int { kPlacementStream = 31, kPredockStream = 32, kCalibrationStream = 33, kDepthStream = 34 };
+enum FetchStream : int {
+  kPlacementStream = 31, kPredockStream = 32, kCalibrationStream = 33, kDepthStream = 34, kSpecularStream = 35,
+  kPoseStream = 36
+};
 
 double AngleBetween(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B) {
   const Eigen::Matrix3d R = A.transpose() * B;
@@ -66,7 +74,7 @@ struct MobileManipulatorRunner::FetchRun {
   Eigen::Isometry3d X_armbase_part = Eigen::Isometry3d::Identity();
   Eigen::Vector4d table_plane_armbase = Eigen::Vector4d::Zero();
   int estimate_attempts = 0, grasp_attempts = 0;
-  nlohmann::json skills = nlohmann::json::array();  // per skill step, for the report
+  control::BehaviourTrace trace;
   perception::StageTimer* timer = nullptr;
   const DockingFrameHook* hook = nullptr;
 };
@@ -339,6 +347,21 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
     depth = sim::ApplyDepthNoise(img.depth, noise, cal.intrinsics.fy,
                                  StreamSeed(run->seed, run->estimate_attempts, kDepthStream));
   }
+  if (I.specular.CountReflective() > 0) {
+    // Polished metal: saturated and weak returns drop out, multipath lengthens what is kept (sim/specular_depth_model.h).
+    {
+      perception::StageTimer::ScopedStage s(run->timer, "render_segmentation");
+      renderer.RenderSegmentation(world, I.wrist_camera, &img);
+    }
+    perception::StageTimer::ScopedStage s(run->timer, "specular_depth");
+    sim::SpecularDepthStats stats;
+    depth = sim::ApplySpecularDepth(depth, img.depth, img.segmentation, I.specular, cal.intrinsics, f.specular,
+                                    StreamSeed(run->seed, run->estimate_attempts, kSpecularStream), &stats);
+    if (stats.reflective_pixels > 0) {
+      res->record.metrics["specular_dropped_share"] = stats.dropped_share;
+      res->record.metrics["specular_mean_bias_mm"] = 1000.0 * stats.mean_bias_m;
+    }
+  }
   if (*run->hook) {
     DockingFrameView v;
     v.t = 1000 + run->estimate_attempts;
@@ -346,8 +369,118 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
     v.state = "estimate view " + std::to_string(view);
     (*run->hook)(v);
   }
-  (void)res;
-  return "no_part";
+  // 3. The pose, in the arm base frame: the camera through the encoders' forward kinematics and the estimated mount.
+  const Impl::PartInstance& part = I.parts[run->part];
+  const Eigen::Isometry3d X_armbase_camera = kin.Forward(run->q) * run->X_flange_camera;
+  const Eigen::Vector3d up_armbase = I.X_base_armbase.linear().transpose() * Eigen::Vector3d::UnitZ();
+  perception::PartPoseResult est;
+  {
+    perception::StageTimer::ScopedStage s(run->timer, "part_pose");
+    est = perception::EstimatePartPose(depth, cal.intrinsics, X_armbase_camera, up_armbase, part.model, f.pose,
+                                       StreamSeed(run->seed, run->estimate_attempts, kPoseStream));
+  }
+  for (const auto& [stage, ms] : est.stage_ms) run->timer->Add("part_pose." + stage, ms);
+  // Scoring: the truth in the arm base frame as it stands now.
+  const std::string arm = config_.robot + "/" + c.hand_eye.arm;
+  const Eigen::Isometry3d X_world_armbase = world.BodyPose(world.BodyId(arm + "_ur10"));
+  const Eigen::Isometry3d X_armbase_part_true = X_world_armbase.inverse() * world.BodyPose(part.body);
+  auto& M = res->record.metrics;
+  nlohmann::json step = {{"view", view},        {"status", perception::ToString(est.status)},
+                         {"message", est.message}, {"fitness", est.fitness},
+                         {"rmse_mm", 1000 * est.rmse_m}, {"cluster_points", est.cluster_points}};
+  if (est.ok() || est.status == perception::PartPoseStatus::kPoorFit) {
+    const double add = perception::AddOrAddSError(part.model.points, part.model.symmetric, est.X_frame_part,
+                                                  X_armbase_part_true);
+    M["pose_add_s_mm"] = 1000.0 * add;
+    M["pose_add_s_accepted"] = perception::AddSAccepted(add, part.model.diameter_m) ? 1.0 : 0.0;
+    M["pose_centroid_error_mm"] = 1000.0 * (est.X_frame_part * part.model.centroid - X_armbase_part_true * part.com_part).norm();
+    M["pose_rotation_error_deg"] = common::RadToDeg(AngleBetween(est.X_frame_part.linear(), X_armbase_part_true.linear()));
+    step["add_s_mm"] = 1000.0 * add;
+  }
+  res->report["estimates"].push_back(step);
+  if (est.status == perception::PartPoseStatus::kPoorFit) return "poor_fit";
+  if (!est.ok()) return "no_part";
+  run->estimated = true;
+  run->X_armbase_part = est.X_frame_part;
+  run->table_plane_armbase = est.table_plane;
+  return "succeeded";
+}
+
+std::string MobileManipulatorRunner::SkillGrasp(FetchRun* run, const std::map<std::string, double>& params,
+                                                MobileManipulatorSeedResult* res) {
+  const auto& c = config_;
+  const auto& f = c.fetch;
+  auto& I = *impl_;
+  sim::World& world = *I.world;
+  (void)params;
+  ++run->grasp_attempts;
+  if (!run->estimated) throw SkillAbort("grasp: no part pose (no estimate skill succeeded)");
+  const Impl::PartInstance& part = I.parts[run->part];
+  // 1. The plan: approach, pre-contact, contact and retreat waypoints from the ESTIMATED pose, checked with Bullet.
+  control::TouchCentroidInput in;
+  in.X_armbase_part = run->X_armbase_part;
+  in.centroid_part = part.model.centroid;
+  in.part_shapes = part.geometry->Primitives();
+  in.table_plane_armbase = run->table_plane_armbase;
+  in.q_current = run->q;
+  control::TouchPlan plan;
+  {
+    perception::StageTimer::ScopedStage s(run->timer, "grasp_plan");
+    plan = control::PlanTouchCentroid(in, f.touch);
+  }
+  auto& M = res->record.metrics;
+  nlohmann::json step = {{"status", control::ToString(plan.status)}, {"reason", plan.reason},
+                         {"min_clearance_mm", 1000 * plan.min_clearance_m}, {"yaw_deg", common::RadToDeg(plan.yaw_rad)}};
+  if (plan.status != control::TouchPlanStatus::kOk) {
+    res->report["grasps"].push_back(step);
+    return "unreachable";
+  }
+  // 2. Execute: fingers open, the moves, close at contact (the gripper's own signal: how far the fingers closed).
+  auto fingers = [&](double opening, double seconds) {
+    for (int a : I.finger_actuators) world.SetControl(a, opening);
+    const int steps = static_cast<int>(std::lround(seconds / world.timestep()));
+    for (int k = 0; k < steps; ++k) {
+      if (auto bad = world.Step()) throw SkillAbort("physics: " + *bad);
+    }
+  };
+  fingers(f.touch.finger_open_m, 0.5);
+  double closed_opening = 0.0, tcp_error = NAN;
+  int contacts = 0;
+  double motion_s = 0.0;
+  for (const auto& wp : plan.waypoints) {
+    if (wp.name == "close") {
+      fingers(0.0, 0.8);
+      world.Forward();
+      closed_opening = 0.0;
+      for (int j : I.finger_joints) closed_opening += world.JointAngle(j);
+      // Scoring: the fingertip midpoint against the true centroid, a finger touching the part (simulator contacts).
+      const Eigen::Vector3d com_world = world.BodyPose(part.body) * part.com_part;
+      tcp_error = (world.SitePose(I.tcp_site).translation() - com_world).norm();
+      contacts = world.ContactsAgainst(I.finger_geoms, {});
+      fingers(f.touch.finger_open_m, 0.5);
+      continue;
+    }
+    perception::StageTimer::ScopedStage s(run->timer, "arm_motion");
+    if (auto failed = MoveArm(run, wp.q, &motion_s)) spdlog::debug("grasp: {} not settled: {}", wp.name, *failed);
+  }
+  // 3. Retract to the stowed pose for driving.
+  {
+    perception::StageTimer::ScopedStage s(run->timer, "arm_motion");
+    MoveArm(run, run->q_stow, &motion_s);
+  }
+  fingers(0.0, 0.3);
+  const bool touched = contacts > 0 && tcp_error <= f.contact_tolerance_m;
+  M["tcp_centroid_error_mm"] = 1000.0 * tcp_error;
+  M["finger_part_contacts"] = contacts;
+  M["grasp_centroid_contact"] = touched ? 1.0 : 0.0;
+  M["grasp_motion_s"] = motion_s;
+  step["tcp_centroid_error_mm"] = 1000.0 * tcp_error;
+  step["finger_part_contacts"] = contacts;
+  step["finger_closed_opening_mm"] = 1000.0 * closed_opening;
+  step["touched"] = touched;
+  res->report["grasps"].push_back(step);
+  // Both fingers slid shut: nothing between them.
+  return closed_opening < 0.002 ? "missed" : "succeeded";
 }
 
 MobileManipulatorSeedResult MobileManipulatorRunner::RunFetchPart(int seed, const DockingFrameHook& hook) {
@@ -397,24 +530,74 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunFetchPart(int seed, cons
   if (auto bad = I.Place(I.start_pose)) return finish(*bad);
   I.PlaceParts(run.part, X_table_part);
 
-  // 3. The behaviour.
-  const std::vector<std::pair<std::string, std::map<std::string, double>>> sequence = {
-      {"navigate", {}}, {"dock", {}}, {"calibrate", {}}, {"estimate", {{"view", 0}}}};
+  // 3. The behaviour: each skill's outcome picks the next state (retries, re-docking, another viewpoint, abort).
   try {
-    for (const auto& [skill, params] : sequence) {
-      std::string outcome;
-      if (skill == "navigate") outcome = SkillNavigate(&run, &res);
-      if (skill == "dock") outcome = SkillDock(&run, &res);
-      if (skill == "calibrate") outcome = SkillCalibrate(&run, &res);
-      if (skill == "estimate") outcome = SkillEstimate(&run, params, &res);
-      if (skill == "undock") outcome = SkillUndock(&run, params, &res);
-      spdlog::info("seed {} skill {} -> {}", seed, skill, outcome);
-      if (outcome != "succeeded") break;
-    }
+    run.trace = control::RunBehaviour(
+        f.behaviour, control::AimmSkillCatalogue(),
+        [&](const control::BehaviourState& state, int entry) {
+          std::string outcome;
+          if (state.skill == "navigate") outcome = SkillNavigate(&run, &res);
+          else if (state.skill == "dock") outcome = SkillDock(&run, &res);
+          else if (state.skill == "undock") outcome = SkillUndock(&run, state.params, &res);
+          else if (state.skill == "calibrate") outcome = SkillCalibrate(&run, &res);
+          else if (state.skill == "estimate") outcome = SkillEstimate(&run, state.params, &res);
+          else if (state.skill == "grasp") outcome = SkillGrasp(&run, state.params, &res);
+          else throw SkillAbort("no skill '" + state.skill + "'");
+          spdlog::debug("seed {} state {} ({}, entry {}) -> {}", seed, state.name, state.skill, entry, outcome);
+          return outcome;
+        },
+        [&] { return world.time(); });
   } catch (const SkillAbort& e) {
     return finish(e.what());
   }
+  ScoreFetch(run, &res);
   return finish("");
+}
+
+void MobileManipulatorRunner::ScoreFetch(const FetchRun& run, MobileManipulatorSeedResult* res) const {
+  const auto& f = config_.fetch;
+  auto& M = res->record.metrics;
+  FinishNavigationMetrics(res);
+  auto metric = [&](const char* k) { return M.count(k) ? M.at(k) : 0.0; };
+  const bool finished = run.trace.outcome == "finished";
+  // Paper 002, Table 2: navigated to the goal, docked accurately, detected the part and touched its centroid.
+  const bool success = finished && metric("nav_success") > 0.5 && metric("dock_success") > 0.5 &&
+                       metric("grasp_centroid_contact") > 0.5;
+  M["fetch_success"] = success ? 1.0 : 0.0;
+  M["behaviour_finished"] = finished ? 1.0 : 0.0;
+  M["part_number"] = run.part + 1;
+  M["estimate_attempts"] = run.estimate_attempts;
+  M["grasp_attempts"] = run.grasp_attempts;
+  M["behaviour_steps"] = static_cast<double>(run.trace.steps.size());
+  M["operation_time_s"] = run.trace.steps.empty() ? 0.0 : run.trace.steps.back().t_end_s - run.trace.steps.front().t_start_s;
+  std::string why;
+  if (!finished) {
+    why = "behaviour " + run.trace.outcome + (run.trace.failed_state.empty() ? "" : " at " + run.trace.failed_state) +
+          (run.trace.reason.empty() ? "" : ": " + run.trace.reason);
+  } else if (metric("dock_success") < 0.5) {
+    why = "docked outside the tolerance of the true docked pose";
+  } else if (metric("grasp_centroid_contact") < 0.5) {
+    why = metric("finger_part_contacts") > 0 ? "touched the part away from its centroid"
+                                            : "no finger touched the part";
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& st : run.trace.steps) {
+    steps.push_back({{"state", st.state}, {"skill", st.skill}, {"outcome", st.outcome}, {"entry", st.entry},
+                     {"t_start_s", st.t_start_s}, {"t_end_s", st.t_end_s}});
+  }
+  res->report.update(nlohmann::json{{"seed", res->record.seed},
+                                    {"completed", true},
+                                    {"part", f.parts[run.part].model},
+                                    {"symmetric", f.parts[run.part].symmetric},
+                                    {"success", success},
+                                    {"outcome", success ? "touched the centroid" : why},
+                                    {"behaviour_outcome", run.trace.outcome},
+                                    {"behaviour_failed_state", run.trace.failed_state},
+                                    {"behaviour_reason", run.trace.reason},
+                                    {"steps", steps}});
+  res->success = success;
+  res->outcome = success ? "touched the centroid" : why;
+  res->behaviour_trace = run.trace;
 }
 
 }  // namespace scenarios

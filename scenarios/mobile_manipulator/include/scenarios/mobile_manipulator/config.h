@@ -10,6 +10,11 @@
 #include <vector>
 
 #include "control/dijkstra_planner.h"
+#include "control/skill_state_machine.h"
+#include "control/touch_centroid_skill.h"
+#include "perception/part_pose_estimator.h"
+#include "sim/depth_sensor_model.h"
+#include "sim/specular_depth_model.h"
 #include "control/marker_docking_controller.h"
 #include "control/occupancy_grid_io.h"
 #include "control/path_follower.h"
@@ -130,6 +135,12 @@ struct FetchPartConfig {
   double undock_distance_m = 0.8;      // the undock skill backs off this far (odometry)
   double undock_speed_mps = 0.2;
   double arm_settle_s = 0.3;  // after the arm reaches an observation pose, before the image
+  sim::DepthNoiseConfig depth_noise;        // the wrist ToF camera's (kind tof)
+  sim::SpecularDepthConfig specular;        // and on reflective materials (read from the model's materials)
+  bool specular_enabled = true;             // false: reflective materials get the plain ToF model (an ablation)
+  perception::PartPoseConfig pose;          // the estimate skill
+  control::TouchCentroidConfig touch;       // the grasp skill
+  control::Behaviour behaviour;             // the state machine over the skills (AimmSkillCatalogue)
 
   // The part seed k (1-based) runs: round-robin over the parts, skipping those whose runs are used up.
   int PartOfSeed(int seed) const;

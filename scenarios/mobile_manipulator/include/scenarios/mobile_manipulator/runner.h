@@ -24,6 +24,7 @@
 #include "perception/types.h"
 #include "scenarios/core/scenario_system.h"
 #include "control/joint_trajectory.h"
+#include "control/skill_state_machine.h"
 #include "control/swerve_odometry.h"
 #include "perception/laser_localization.h"
 #include "scenarios/mobile_manipulator/config.h"
@@ -63,6 +64,7 @@ class MobileManipulatorSeedResult : public SeedResult {
   bool nav_success = false;
   nlohmann::json report;  // per-seed block of the report page
   std::string part;       // task fetch_part: the part this run fetches
+  control::BehaviourTrace behaviour_trace;  // and the states it went through
 };
 
 class MobileManipulatorRunner {
@@ -112,6 +114,7 @@ class MobileManipulatorRunner {
   std::string SkillUndock(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
   std::string SkillCalibrate(FetchRun* run, MobileManipulatorSeedResult* res);
   std::string SkillEstimate(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
+  void ScoreFetch(const FetchRun& run, MobileManipulatorSeedResult* res) const;
   std::string SkillGrasp(FetchRun* run, const std::map<std::string, double>& params, MobileManipulatorSeedResult* res);
   // AMCL told the true pose plus the operator's error (drawn from rng), odometry at zero.
   NavigationState StartLocalisation(int seed, std::mt19937_64* rng);
