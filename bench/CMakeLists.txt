@@ -20,3 +20,7 @@ target_compile_definitions(dataset_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOU
 add_executable(wheelchair_bench wheelchair_bench.cc)
 target_link_libraries(wheelchair_bench PRIVATE testbed::wheelchair testbed_warnings)
 target_compile_definitions(wheelchair_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Specular depth model: ms per 640 x 480 frame with no, some and only reflective pixels, beside the ToF noise model.
+add_executable(specular_depth_bench specular_depth_bench.cc)
+target_link_libraries(specular_depth_bench PRIVATE testbed::sim testbed_warnings)

@@ -17,6 +17,7 @@ add_library(testbed_sim STATIC
   src/world.cc
   src/offscreen_renderer.cc
   src/depth_sensor_model.cc
+  src/specular_depth_model.cc
   src/simulated_keypoint_detector.cc
   src/simulated_omni_drive.cc
   src/simulated_arm.cc

@@ -4,6 +4,7 @@ foreach(name
     scene_composer_test
     offscreen_renderer_test
     depth_sensor_model_test
+    specular_depth_model_test
     simulated_keypoint_detector_test
     world_instability_test
     simulated_omni_drive_test
@@ -28,6 +29,8 @@ target_link_libraries(sim_scene_composer_test PRIVATE opencv_imgcodecs)
 # The robot-model tests write their camera views as PNGs (model_test_support.h).
 target_link_libraries(sim_wheelchair_model_test PRIVATE opencv_imgcodecs opencv_imgproc)
 target_link_libraries(sim_aimm_model_test PRIVATE opencv_imgcodecs opencv_imgproc)
+# The specular depth test writes its rendered depth before/after as a colour-mapped PNG.
+target_link_libraries(sim_specular_depth_model_test PRIVATE opencv_imgcodecs opencv_imgproc)
 # The workshop's marker and chessboard are read back with OpenCV's detectors (aruco, calib3d).
 target_link_libraries(sim_workshop_scene_test PRIVATE opencv_aruco opencv_calib3d opencv_imgcodecs)
 # Writes the workshop's textures (the committed PNGs in models/textures/ are its output; workshop_scene_test checks).
