@@ -50,7 +50,8 @@ struct SpecularDepthConfig {
   // Azure Kinect reports it invalid) where L exceeds this level. A polished mirror's return at the lens is some
   // hundreds of times a matte return, the sensor's headroom above a matte return a few times: 0.02 puts the edge of the
   // hole of part_4 (reflectance 0.6, n = 128) at theta = 6.6 deg, i.e. a hole ~100 px wide on a plate seen face-on from
-  // 0.45 m with f = 452 px, and keeps a weak mirror (reflectance 0.05, specular 0.6, n = 77: peak 0.018) from saturating at all.
+  // 0.45 m with f = 452 px, and keeps a weak mirror (reflectance 0.05, specular 0.6, n = 77: peak 0.018) from
+  // saturating at all.
   double saturation_level = 0.02;
 
   // (b) Weak diffuse return. The light that is not mirrored comes back diffusely: its amplitude, relative to a matte
