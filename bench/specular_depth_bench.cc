@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   cv::Mat exact(kRows, kCols, CV_32FC1);
   const double ny = std::sin(M_PI / 4), nz = -std::cos(M_PI / 4);
   for (int r = 0; r < kRows; ++r) {
-    for (int c = 0; c < kCols; ++c) exact.at<float>(r, c) = static_cast<float>(nz * 0.45 / (ny * (r - k.cy) / k.fy + nz));
+    const float z = static_cast<float>(nz * 0.45 / (ny * (r - k.cy) / k.fy + nz));
+    for (int c = 0; c < kCols; ++c) exact.at<float>(r, c) = z;
   }
   sim::SpecularSurfaceTable table;
   table.per_geom.resize(2);

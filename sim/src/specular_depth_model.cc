@@ -114,7 +114,8 @@ cv::Mat ApplySpecularDepth(const cv::Mat& depth, const cv::Mat& depth_exact, con
     for (int c = 0; c < cols; ++c) {
       const int id = seg[c];
       if (id >= table_size) {
-        throw std::invalid_argument("ApplySpecularDepth: segmentation id " + std::to_string(id) + " beyond the table's " +
+        throw std::invalid_argument("ApplySpecularDepth: segmentation id " + std::to_string(id) +
+                                    " beyond the table's " +
                                     std::to_string(table_size) + " geoms");
       }
       if (!surfaces.IsReflective(id)) continue;
@@ -181,7 +182,8 @@ cv::Mat ApplySpecularDepth(const cv::Mat& depth, const cv::Mat& depth_exact, con
       }
       const double factor =
           std::min(config.max_sigma_factor, std::pow(std::max(a, 1e-9), -config.sigma_amplitude_exponent));
-      const double sigma = (config.sigma_base_m + config.sigma_per_m * z_in) * std::sqrt(std::max(0.0, factor * factor - 1.0));
+      const double sigma =
+          (config.sigma_base_m + config.sigma_per_m * z_in) * std::sqrt(std::max(0.0, factor * factor - 1.0));
       // (c) Multipath: a smooth positive bias (bilinear in the coarse field).
       const double fx = (c + 0.5) / cell, fy = (r + 0.5) / cell;
       const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);

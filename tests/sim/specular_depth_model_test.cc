@@ -299,7 +299,8 @@ constexpr char kRenderedScene[] = R"(
     <camera name="above" pos="0 0 0.45" xyaxes="1 0 0 0 1 0" fovy="65"/>
     <geom name="table" type="box" size="0.5 0.5 0.01" pos="0 0 -0.01" material="table_wood"/>
     <geom name="steel_flat" type="box" size="0.05 0.04 0.01" pos="0 0 0.01" material="part_4_steel"/>
-    <geom name="steel_tilted" type="box" size="0.05 0.04 0.005" pos="0.13 0 0.04" euler="0 40 0" material="part_4_steel"/>
+    <geom name="steel_tilted" type="box" size="0.05 0.04 0.005" pos="0.13 0 0.04" euler="0 40 0"
+          material="part_4_steel"/>
     <geom name="matte" type="box" size="0.05 0.04 0.01" pos="-0.13 0 0.01" material="matte_pom"/>
   </worldbody>
 </mujoco>)";

@@ -32,7 +32,9 @@ struct SpecularMaterialParams {
 // Per geom id (as RenderSegmentation writes them); all-zero entries for geoms without a material or with reflectance 0.
 struct SpecularSurfaceTable {
   std::vector<SpecularMaterialParams> per_geom;
-  bool IsReflective(int geom) const { return geom >= 0 && geom < static_cast<int>(per_geom.size()) && per_geom[geom].reflectance > 0.0; }
+  bool IsReflective(int geom) const {
+    return geom >= 0 && geom < static_cast<int>(per_geom.size()) && per_geom[geom].reflectance > 0.0;
+  }
   int CountReflective() const;
 };
 
