@@ -134,8 +134,25 @@ void MobileManipulatorRunner::PrepareFetch(sim::GlContext& gl) {
     } catch (const sim::SceneError& e) {
       throw ScenarioError(c.file, "fetch.parts[" + std::to_string(i) + "].model", e.what());
     }
+    // What the estimate skill matches against: surface samples about 2.5 mm apart, the centre of mass, the diameter.
+    inst.model.name = part.model;
+    for (const sim::SurfaceSample& sample : inst.geometry->SampleSurface(0.0025)) {
+      inst.model.points.push_back(sample.point);
+      inst.model.normals.push_back(sample.normal);
+    }
+    inst.model.centroid = inst.com_part;
+    inst.model.symmetric = part.symmetric;
+    inst.model.diameter_m = perception::ModelDiameter(inst.geometry->Mesh().vertices);
+    try {
+      inst.model.Validate();
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(c.file, "fetch.parts[" + std::to_string(i) + "].model", e.what());
+    }
     I.parts.push_back(std::move(inst));
   }
+
+  // Reflective materials, as the model sets them (sim/specular_depth_model.h).
+  if (f.specular_enabled) I.specular = sim::SpecularSurfacesFromModel(world.model());
 
   // The arm's base in the docked base frame at the task's torso pose (the robot's drawings).
   if (auto bad = I.Place(I.docked)) throw ScenarioError(c.file, "robot", *bad);
@@ -339,8 +356,7 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
     renderer.RenderRgbd(world, I.wrist_camera, &img);
   }
   const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.wrist_camera, f.width, f.height);
-  sim::DepthNoiseConfig noise;
-  noise.kind = sim::DepthNoiseKind::kTimeOfFlight;
+  const sim::DepthNoiseConfig& noise = f.depth_noise;
   cv::Mat depth;
   {
     perception::StageTimer::ScopedStage s(run->timer, "depth_noise");

@@ -16,7 +16,9 @@
 #include "perception/aruco_marker_pose.h"
 #include "scenarios/core/stream_seed.h"
 #include "scenarios/mobile_manipulator/runner.h"
+#include "perception/part_pose_estimator.h"
 #include "sim/instance_geometry.h"
+#include "sim/specular_depth_model.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/simulated_laser.h"
 #include "sim/simulated_swerve_drive.h"
@@ -77,7 +79,9 @@ struct MobileManipulatorRunner::Impl {
     std::vector<int> geoms;
     Eigen::Vector3d com_part = Eigen::Vector3d::Zero();  // centre of mass in the part frame
     std::shared_ptr<sim::InstanceGeometry> geometry;     // exact primitives (the CAD model)
+    perception::PartModel model;                          // what the estimate skill matches against
   };
+  sim::SpecularSurfaceTable specular;  // per geom: the reflective materials of the model
   std::vector<PartInstance> parts;
   Eigen::Isometry3d X_world_table = Eigen::Isometry3d::Identity();
   PlanarPose start_pose;

@@ -69,6 +69,39 @@ const MetricCatalogue& MobileManipulatorMetrics() {
     c.Add({"guess_pattern_rotation_error_mrad", "mrad", Pooling::kMean, "and its rotation error"});
     c.Add({"acquisition_s", "s", Pooling::kMean, "simulated time to visit the viewpoints and take the images"});
     c.Add({"arm_base_drift_mm", "mm", Pooling::kMax, "how far the arm's base moved during the task (the base settling)"});
+    // The whole operation (paper 002, Sec. 4, Tables 1 and 2); scenarios/mobile_manipulator/fetch_part.cc.
+    c.Add({"fetch_success", "1", Pooling::kRate,
+           "the operation succeeded: the behaviour finished, navigation arrived, docking within tolerance of the true "
+           "docked pose, and the fingertip midpoint within the contact tolerance of the true centroid with a finger "
+           "touching the part (paper 002 Table 2)"});
+    c.Add({"behaviour_finished", "1", Pooling::kRate, "the behaviour reached its `finished` outcome"});
+    c.Add({"part_number", "1", Pooling::kMean, "the part this run fetched (1-based index into fetch.parts)"});
+    c.Add({"estimate_attempts", "count", Pooling::kMean, "estimate skill runs in the operation"});
+    c.Add({"grasp_attempts", "count", Pooling::kMean, "grasp skill runs in the operation"});
+    c.Add({"behaviour_steps", "count", Pooling::kMean, "skill states the behaviour went through"});
+    c.Add({"operation_time_s", "s", Pooling::kMean, "simulated time from the first skill's start to the last one's end"});
+    c.Add({"undock_distance_m", "m", Pooling::kMean, "how far the undock skill backed off (odometry)"});
+    c.Add({"pose_add_s_mm", "mm", Pooling::kMean,
+           "ADD (asymmetric parts) or ADD-S (symmetric) of the last pose estimate against the true pose"});
+    c.Add({"pose_add_s_accepted", "1", Pooling::kRate, "the last estimate's ADD(S) is below 0.1 of the part's diameter"});
+    c.Add({"pose_centroid_error_mm", "mm", Pooling::kMean, "estimated centroid (the model's, placed) vs the true one"});
+    c.Add({"pose_rotation_error_deg", "deg", Pooling::kMean,
+           "rotation error of the last estimate (meaningless about the axis of a symmetric part)"});
+    c.Add({"specular_dropped_share", "1", Pooling::kMean,
+           "share of the reflective pixels in the wrist image that the specular model dropped"});
+    c.Add({"specular_mean_bias_mm", "mm", Pooling::kMean, "mean depth bias of the reflective pixels it kept (multipath)"});
+    c.Add({"tcp_centroid_error_mm", "mm", Pooling::kMean,
+           "true fingertip midpoint (site right_tcp) to the part's true centre of mass, fingers closed at contact"});
+    c.Add({"finger_part_contacts", "count", Pooling::kMean, "finger-part contacts in the simulator with the fingers closed"});
+    c.Add({"grasp_centroid_contact", "1", Pooling::kRate,
+           "grasp-centroid contact: a finger touches the part and the fingertip midpoint is within the tolerance"});
+    c.Add({"grasp_motion_s", "s", Pooling::kMean, "simulated time of the arm's grasp moves"});
+    for (int k = 1; k <= 6; ++k) {
+      const std::string part = "part_" + std::to_string(k);
+      c.Add({"fetch_success_rate_" + part, "1", P, "operations that succeeded with " + part + " (paper 002 Table 2)"});
+      c.Add({"add_s_accuracy_" + part, "1", P,
+             "estimates of " + part + " with ADD(S) under 0.1 d (paper 002 Table 1 reports ADD(S) per object)"});
+    }
     c.Add({"hand_eye_translation_error_max_mm", "mm", P, "largest flange-camera translation error over the seeds"});
     c.Add({"hand_eye_rotation_error_max_mrad", "mrad", P, "largest flange-camera rotation error over the seeds"});
     c.Add({"closest_obstacle_distance_min_m", "m", P, "closest approach to a mapped obstacle over every run"});
@@ -114,6 +147,30 @@ std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<con
       if (it != s->record.metrics.end() && std::isfinite(it->second)) worst = std::isnan(worst) ? it->second : std::max(worst, it->second);
     }
     if (!std::isnan(worst)) pooled[std::string(k) + "_max" + unit] = worst;
+  }
+  // Task fetch_part: per part (Table 2's rows and Table 1's ADD(S)).
+  std::map<std::string, std::pair<int, int>> fetched, accepted;
+  for (const auto* s : seeds) {
+    if (s->part.empty()) continue;
+    const auto& m = s->record.metrics;
+    auto& f = fetched[s->part];
+    ++f.first;
+    f.second += m.count("fetch_success") && m.at("fetch_success") > 0.5;
+    if (m.count("pose_add_s_accepted")) {
+      auto& a = accepted[s->part];
+      ++a.first;
+      a.second += m.at("pose_add_s_accepted") > 0.5;
+    }
+  }
+  for (const auto& [part, n] : fetched) {
+    if (MobileManipulatorMetrics().Find("fetch_success_rate_" + part)) {
+      pooled["fetch_success_rate_" + part] = static_cast<double>(n.second) / n.first;
+    }
+  }
+  for (const auto& [part, n] : accepted) {
+    if (MobileManipulatorMetrics().Find("add_s_accuracy_" + part)) {
+      pooled["add_s_accuracy_" + part] = static_cast<double>(n.second) / n.first;
+    }
   }
   if (envelope) {
     pooled["dock_success_rate_outside_reference_region"] = outside ? static_cast<double>(outside_ok) / outside : NAN;
