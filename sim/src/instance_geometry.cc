@@ -17,7 +17,11 @@ InstanceGeometry::InstanceGeometry(const World& world, const std::string& instan
     const mjtNum* R = d->geom_xmat + 9 * g;
     X_world_geom.translation() << p[0], p[1], p[2];
     X_world_geom.linear() << R[0], R[1], R[2], R[3], R[4], R[5], R[6], R[7], R[8];
-    Primitive q{m->geom_type[g], X_body_world * X_world_geom,
+    const char* geom_name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string name = geom_name != nullptr && geom_name[0] != '\0'
+                                 ? std::string(geom_name)
+                                 : "geom_" + std::to_string(primitives_.size());
+    Primitive q{m->geom_type[g], name, X_body_world * X_world_geom,
                 Eigen::Vector3d(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2])};
     Eigen::Vector3d half;
     switch (q.type) {
@@ -155,6 +159,23 @@ void AppendRevolved(const std::vector<std::pair<double, double>>& profile, int s
 }
 
 }  // namespace
+
+std::vector<common::PrimitiveShape> InstanceGeometry::Primitives() const {
+  std::vector<common::PrimitiveShape> out;
+  for (const Primitive& q : primitives_) {
+    switch (q.type) {
+      case mjGEOM_BOX: out.push_back(common::PrimitiveShape::Box(q.name, q.X_body_geom, q.size)); break;
+      case mjGEOM_SPHERE: out.push_back(common::PrimitiveShape::Sphere(q.name, q.X_body_geom, q.size[0])); break;
+      case mjGEOM_CYLINDER:
+        out.push_back(common::PrimitiveShape::Cylinder(q.name, q.X_body_geom, q.size[0], q.size[1]));
+        break;
+      default:  // capsule: the constructor admits nothing else
+        out.push_back(common::PrimitiveShape::Capsule(q.name, q.X_body_geom, q.size[0], q.size[1]));
+        break;
+    }
+  }
+  return out;
+}
 
 TriangleMesh InstanceGeometry::Mesh(int segments) const {
   if (segments < 8 || segments % 4 != 0)

@@ -208,4 +208,38 @@ TEST(DatasetCell, PartMeshIsItsPrimitivesClosedAndWoundOutwards) {
   EXPECT_THROW(g.Mesh(10), std::invalid_argument);
 }
 
+TEST(DatasetCell, PrimitivesAreTheGeomsNamedAndPosedInTheBodyFrame) {
+  ScratchDir dir;
+  sim::SceneSpec spec;
+  spec.scene_file = dir.Write("scene.xml", "<mujoco model=\"empty\"><worldbody/></mujoco>");
+  spec.static_objects.push_back({"part", dir.Write("primitives.xml", kPrimitivesModel)});
+  sim::World w(spec);
+  const sim::InstanceGeometry g(w, "part");
+  const std::vector<common::PrimitiveShape> p = g.Primitives();
+  ASSERT_EQ(p.size(), 4u);
+  using common::PrimitiveType;
+  EXPECT_EQ(p[0].type, PrimitiveType::kBox);
+  EXPECT_EQ(p[1].type, PrimitiveType::kCylinder);
+  EXPECT_EQ(p[2].type, PrimitiveType::kSphere);
+  EXPECT_EQ(p[3].type, PrimitiveType::kCapsule);
+  EXPECT_NE(p[0].name.find("box"), std::string::npos) << p[0].name;
+  EXPECT_NE(p[3].name.find("capsule"), std::string::npos) << p[3].name;
+  EXPECT_LT((p[0].half_size - Eigen::Vector3d(0.01, 0.02, 0.03)).norm(), 1e-12);
+  EXPECT_LT((p[0].pose.translation() - Eigen::Vector3d(0.001, 0.002, 0.003)).norm(), 1e-9);
+  EXPECT_NEAR(p[1].radius_m, 0.005, 1e-12);
+  EXPECT_NEAR(p[1].half_length_m, 0.004, 1e-12);
+  EXPECT_NEAR(p[2].radius_m, 0.006, 1e-12);
+  EXPECT_NEAR(p[3].radius_m, 0.003, 1e-12);
+  EXPECT_NEAR(p[3].half_length_m, 0.007, 1e-12);
+  // The cylinder's axis (euler 90 0 0) is the body's -y or +y; the capsule's (euler 0 90 0) the body's x.
+  EXPECT_NEAR(std::abs(p[1].pose.linear().col(2).y()), 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(p[3].pose.linear().col(2).x()), 1.0, 1e-9);
+  // Each shape's surface point along its local x and z lies on the instance's surface (poses agree with SignedDistance).
+  for (const auto& s : p) {
+    const Eigen::Vector3d e = s.LocalHalfExtents();
+    for (const Eigen::Vector3d& local : {Eigen::Vector3d(e.x(), 0, 0), Eigen::Vector3d(0, 0, e.z())})
+      EXPECT_NEAR(g.SignedDistance(s.pose * local), 0.0, 1e-9) << s.name;
+  }
+}
+
 }  // namespace

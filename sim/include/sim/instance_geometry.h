@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/primitive_shape.h"
 #include "sim/world.h"
 
 namespace sim {
@@ -43,10 +44,15 @@ class InstanceGeometry {
   // of a primitive whose axis is along a body axis, and opposite ring vertices give its exact diameter.
   // Throws std::invalid_argument unless `segments` is a multiple of 4 and >= 8.
   TriangleMesh Mesh(int segments = 64) const;
+  // The primitives in the body frame, named after their geoms (unnamed ones "geom_<index within the instance>"),
+  // for planners that check clearance against the part's CAD model (control/touch_centroid_skill.h). Ellipsoids
+  // come out as their bounding box, as everywhere here.
+  std::vector<common::PrimitiveShape> Primitives() const;
 
  private:
   struct Primitive {
     int type;
+    std::string name;
     Eigen::Isometry3d X_body_geom;
     Eigen::Vector3d size;
   };
