@@ -32,6 +32,8 @@ add_library(testbed_control
   src/view_occlusion_checker.cc
   src/link_capsule_shapes.cc
   src/joint_move.cc
+  src/ur10_link_capsules.cc
+  src/touch_centroid_skill.cc
   src/viewpoint_acquisition_planner.cc
   src/differential_drive_kinematics.cc
   src/door_approach_controller.cc

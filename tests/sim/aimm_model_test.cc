@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "control/ur10_link_capsules.h"
+#include "control/ur5_kinematics.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/world.h"
 #include "model_test_support.h"
@@ -133,6 +135,7 @@ class AimmSim {
   Eigen::Matrix4d SitePose(const std::string& site) const {
     return Pose4(data_->site_xpos, data_->site_xmat, Id(mjOBJ_SITE, site));
   }
+  Eigen::Matrix4d GeomPose(int geom) const { return Pose4(data_->geom_xpos, data_->geom_xmat, geom); }
 
  private:
   static Eigen::Matrix4d Pose4(const double* pos, const double* mat, int id) {
@@ -362,6 +365,82 @@ TEST(AimmModel, ArmToolPoseEqualsTheUr10DhProduct) {
     }
   }
   EXPECT_LT(worst, 1e-9);
+}
+
+// control/ur10_link_capsules.h is read off this model: at random arm poses, every rim point of the right arm's
+// housing cylinders lies in one of the capsules (margin 0, in the DH frames of control's kinematics), and every
+// corner of the gripper's boxes in one of AimmGripperShapes' boxes at the fingers' slide.
+TEST(AimmModel, RightArmHousingsLieInsideControlsCapsulesAndGripperBoxes) {
+  AimmSim s = AimmSim::Alone();
+  const control::Ur5Kinematics kin(control::DhParameters::Ur10());
+  const std::vector<control::LinkCapsule> caps = control::Ur10LinkCapsules(0.0);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-M_PI, M_PI);
+  const int arm_base = s.Id(mjOBJ_BODY, "right_ur10"), tool0 = s.Id(mjOBJ_BODY, "right_tool0");
+  auto below = [&](int b, int ancestor) {
+    for (; b > 0; b = s.m()->body_parentid[b]) {
+      if (b == ancestor) return true;
+    }
+    return false;
+  };
+  int checked_cylinders = 0, checked_boxes = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    control::JointVector q;
+    for (int k = 0; k < 6; ++k) s.Qpos(std::string("right_") + kArmJoints[k]) = q[k] = uni(rng);
+    const double slide = 0.05 * (uni(rng) + M_PI) / (2 * M_PI);
+    s.Qpos("right_finger_a") = s.Qpos("right_finger_b") = slide;
+    mj_kinematics(s.m(), s.d());
+    const Eigen::Matrix4d X_armbase_world = s.BodyPose("right_ur10").inverse();
+    const auto frames = kin.LinkFrames(q);
+    const control::GripperShapes gripper = control::AimmGripperShapes(slide);
+    auto in_capsules = [&](const Eigen::Vector3d& p) {
+      double best = 1e9;
+      for (const auto& c : caps) {
+        const Eigen::Vector3d a = frames[c.frame] * c.a, b = frames[c.frame] * c.b, ab = b - a;
+        const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+        best = std::min(best, (a + t * ab - p).norm() - c.radius_m);
+      }
+      return best;  // <= 0 inside
+    };
+    auto in_gripper = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d p6 = frames[6].inverse() * p;
+      double best = 1e9;
+      for (const auto* set : {&gripper.body, &gripper.fingers}) {
+        for (const auto& b : *set) best = std::min(best, ((b.pose.inverse() * p6).cwiseAbs() - b.half_size).maxCoeff());
+      }
+      return best;
+    };
+    for (int g = 0; g < s.m()->ngeom; ++g) {
+      const int body = s.m()->geom_bodyid[g];
+      if (body == arm_base || !below(body, arm_base)) continue;  // the fixed base (frame 0) has no capsule
+      const Eigen::Matrix4d X_world_geom = s.GeomPose(g);
+      const Eigen::Matrix4d X = X_armbase_world * X_world_geom;
+      const double* size = s.m()->geom_size + 3 * g;
+      const char* name = mj_id2name(s.m(), mjOBJ_GEOM, g);
+      auto world = [&](const Eigen::Vector3d& local) { return Eigen::Vector3d((X * local.homogeneous()).head<3>()); };
+      if (s.m()->geom_type[g] == mjGEOM_CYLINDER) {
+        const bool on_tool = below(body, tool0);
+        for (int k = 0; k < 32; ++k) {
+          const double t = 2 * M_PI * k / 32;
+          for (const double z : {-size[1], size[1]}) {
+            const Eigen::Vector3d p = world(Eigen::Vector3d(size[0] * std::cos(t), size[0] * std::sin(t), z));
+            ASSERT_LT(in_capsules(p), 1e-9) << name << (on_tool ? " (tool changer)" : "");
+          }
+        }
+        ++checked_cylinders;
+      } else if (s.m()->geom_type[g] == mjGEOM_BOX) {
+        ASSERT_TRUE(below(body, tool0)) << name << ": a box on a link";
+        for (int c = 0; c < 8; ++c) {
+          const Eigen::Vector3d p = world(Eigen::Vector3d((c & 1 ? 1 : -1) * size[0], (c & 2 ? 1 : -1) * size[1],
+                                                          (c & 4 ? 1 : -1) * size[2]));
+          ASSERT_LT(in_gripper(p), 1e-9) << name;
+        }
+        ++checked_boxes;
+      }
+    }
+  }
+  EXPECT_GE(checked_cylinders, 20 * 20);
+  EXPECT_GE(checked_boxes, 20 * 9);
 }
 
 // ---------------------------------------------------------------------------------------------------------------
