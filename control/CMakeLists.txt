@@ -42,6 +42,7 @@ add_library(testbed_control
   src/dijkstra_planner.cc
   src/path_follower.cc
   src/swerve_odometry.cc
+  src/skill_state_machine.cc
 )
 add_library(testbed::control ALIAS testbed_control)
 target_include_directories(testbed_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

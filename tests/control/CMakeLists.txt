@@ -18,7 +18,8 @@ foreach(test_name
     dijkstra_planner_test
     path_follower_test
     marker_docking_controller_test
-    swerve_odometry_test)
+    swerve_odometry_test
+    skill_state_machine_test)
   add_executable(${test_name} ${test_name}.cc)
   target_link_libraries(${test_name} PRIVATE testbed::control GTest::gtest_main testbed_warnings)
   gtest_discover_tests(${test_name} TEST_PREFIX "control.")
