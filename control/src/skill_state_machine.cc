@@ -85,7 +85,8 @@ std::vector<BehaviourIssue> Validate(const Behaviour& b, const SkillCatalogue& c
     const BehaviourState& s = b.states[i];
     if (s.name.empty()) issues.State(i, s.name, "name", "missing name");
     if (index_of.at(s.name) != i) {
-      issues.State(i, s.name, "name", "duplicate state name (also states[" + std::to_string(index_of.at(s.name)) + "])");
+      issues.State(i, s.name, "name",
+                   "duplicate state name (also states[" + std::to_string(index_of.at(s.name)) + "])");
     }
     const auto skill = catalogue.outcomes.find(s.skill);
     if (skill == catalogue.outcomes.end()) {

@@ -9,4 +9,6 @@ testbed_add_scenario_system(NAME mobile_manipulator KIND mobile_manipulator FACT
     src/report_page.cc
     src/system.cc
     src/hand_eye_task.cc
+    src/behaviour_config.cc
+    src/behaviour_diagram.cc
 )

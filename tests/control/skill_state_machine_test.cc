@@ -33,7 +33,8 @@ Behaviour FetchPart() {
   b.initial = "navigate";
   b.states = {
       State("navigate", "navigate",
-            {{"succeeded", "dock"}, {"blocked", "navigate"}, {"localisation_lost", "failed"}, {"timeout", "failed"}}, 2),
+            {{"succeeded", "dock"}, {"blocked", "navigate"}, {"localisation_lost", "failed"}, {"timeout", "failed"}},
+            2),
       State("dock", "dock", {{"succeeded", "calibrate"}, {"marker_lost", "redock"}, {"timeout", "redock"}}, 2),
       State("redock", "undock", {{"succeeded", "dock"}, {"failed", "failed"}}, 2),
       State("calibrate", "calibrate", {{"succeeded", "estimate"}, {"failed", "failed"}}),
@@ -102,7 +103,8 @@ TEST(SkillStateMachineTest, FetchPartBehaviourValidates) {
 TEST(SkillStateMachineTest, CatalogueHasTheSixAimmSkills) {
   const SkillCatalogue c = AimmSkillCatalogue();
   ASSERT_EQ(c.outcomes.size(), 6u);
-  EXPECT_EQ(c.outcomes.at("navigate"), (std::vector<std::string>{"succeeded", "blocked", "localisation_lost", "timeout"}));
+  EXPECT_EQ(c.outcomes.at("navigate"),
+            (std::vector<std::string>{"succeeded", "blocked", "localisation_lost", "timeout"}));
   EXPECT_EQ(c.outcomes.at("estimate"), (std::vector<std::string>{"succeeded", "no_part", "poor_fit"}));
   for (const auto& kv : c.outcomes) EXPECT_EQ(kv.second.front(), "succeeded") << kv.first;
 }
@@ -153,7 +155,8 @@ TEST(SkillStateMachineTest, UnreachableState) {
 
 TEST(SkillStateMachineTest, DuplicateStateName) {
   Behaviour b = FetchPart();
-  b.states.push_back(State("dock", "dock", {{"succeeded", "calibrate"}, {"marker_lost", "failed"}, {"timeout", "failed"}}));
+  b.states.push_back(
+      State("dock", "dock", {{"succeeded", "calibrate"}, {"marker_lost", "failed"}, {"timeout", "failed"}}));
   ExpectFirstIssue(b, "states.dock.name", 9, "name", "duplicate state name (also states[1])");
 }
 

@@ -36,9 +36,13 @@ foreach(name config_test export_test label_accuracy_page_test)
   testbed_scenario_test(dataset_cell ${name} testbed::dataset_cell opencv_imgproc opencv_imgcodecs)
 endforeach()
 
-foreach(name config_test)
+foreach(name config_test behaviour_config_test behaviour_diagram_test)
   testbed_scenario_test(mobile_manipulator ${name} testbed::mobile_manipulator)
 endforeach()
+# Writes the fetch-part behaviour's diagram with simulated runs to an HTML page, to look at it without a scenario.
+add_executable(behaviour_diagram_demo ${CMAKE_CURRENT_SOURCE_DIR}/mobile_manipulator/behaviour_diagram_demo.cc)
+target_include_directories(behaviour_diagram_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(behaviour_diagram_demo PRIVATE testbed::mobile_manipulator yaml-cpp testbed_warnings)
 testbed_scenario_test(mobile_manipulator hand_eye_task_test testbed::mobile_manipulator opencv_imgcodecs)
 
 # Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
