@@ -10,4 +10,6 @@ testbed_add_scenario_system(NAME mobile_manipulator KIND mobile_manipulator FACT
     src/system.cc
     src/hand_eye_task.cc
     src/fetch_part.cc
+    src/behaviour_config.cc
+    src/behaviour_diagram.cc
 )

@@ -19,7 +19,8 @@ foreach(test_name
     path_follower_test
     marker_docking_controller_test
     swerve_odometry_test
-    touch_centroid_skill_test)
+    touch_centroid_skill_test
+    skill_state_machine_test)
   add_executable(${test_name} ${test_name}.cc)
   target_link_libraries(${test_name} PRIVATE testbed::control GTest::gtest_main testbed_warnings)
   gtest_discover_tests(${test_name} TEST_PREFIX "control.")
