@@ -67,5 +67,34 @@ docking:
 calibration:
   translation_error_mm: 20
   rotation_error_deg: 1.0
+# The operation as a FlexBE-like behaviour (paper 002, Sec. 2.4, Fig. 7): each skill ends in an outcome, and each
+# outcome names the next state or the behaviour's outcome. Recoveries: a lost marker backs off and docks again; a
+# poor fit, no part found, an unreachable part or a missed touch re-estimate from the second viewpoint.
+behaviour:
+  initial: navigate
+  outcomes: [finished, failed]
+  states:
+    - {name: navigate, skill: navigate, max_entries: 2,
+       transitions: {succeeded: dock, blocked: navigate, localisation_lost: failed, timeout: failed}}
+    - {name: dock, skill: dock, max_entries: 2,
+       transitions: {succeeded: calibrate, marker_lost: redock, timeout: redock}}
+    - {name: redock, skill: undock, params: {distance_m: 0.8},
+       transitions: {succeeded: dock, failed: failed}}
+    - {name: calibrate, skill: calibrate, transitions: {succeeded: estimate, failed: failed}}
+    - {name: estimate, skill: estimate, params: {view: 0},
+       transitions: {succeeded: grasp, no_part: estimate_other_view, poor_fit: estimate_other_view}}
+    - {name: estimate_other_view, skill: estimate, params: {view: 1}, max_entries: 2,
+       transitions: {succeeded: grasp, no_part: failed, poor_fit: failed}}
+    - {name: grasp, skill: grasp, max_entries: 2,
+       transitions: {succeeded: undock, unreachable: estimate_other_view, missed: estimate_other_view}}
+    - {name: undock, skill: undock, transitions: {succeeded: finished, failed: failed}}
 criteria:
-  - {metric: dock_success, op: ">=", threshold: 1.0, reference: "placeholder"}
+  - {metric: fetch_success, op: ">=", threshold: 0.8333,
+     reference: "paper 002 Table 2: the whole operation succeeded 25 of 30 times"}
+  - {metric: fetch_success_rate_part_1, op: ">=", threshold: 0.857, reference: "paper 002 Table 2: object 1, 6 of 7"}
+  - {metric: fetch_success_rate_part_2, op: ">=", threshold: 0.75, reference: "paper 002 Table 2: object 2, 3 of 4"}
+  - {metric: fetch_success_rate_part_3, op: ">=", threshold: 1.0, reference: "paper 002 Table 2: object 3, 5 of 5"}
+  - {metric: fetch_success_rate_part_5, op: ">=", threshold: 1.0, reference: "paper 002 Table 2: object 5, 6 of 6"}
+  - {metric: fetch_success_rate_part_6, op: ">=", threshold: 1.0, reference: "paper 002 Table 2: object 6, 5 of 5"}
+  - {metric: dock_success, op: ">=", threshold: 1.0,
+     reference: "paper 002 Sec. 4: navigation and accurate docking succeeded 40 of 40 times"}
