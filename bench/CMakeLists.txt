@@ -24,3 +24,8 @@ target_compile_definitions(wheelchair_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_
 # Specular depth model: ms per 640 x 480 frame with no, some and only reflective pixels, beside the ToF noise model.
 add_executable(specular_depth_bench specular_depth_bench.cc)
 target_link_libraries(specular_depth_bench PRIVATE testbed::sim testbed_warnings)
+
+# The mobile manipulator's whole operation (aimm/fetch_part): per-stage cost, per-skill real-time factor.
+add_executable(fetch_part_bench fetch_part_bench.cc)
+target_link_libraries(fetch_part_bench PRIVATE testbed::mobile_manipulator testbed_warnings)
+target_compile_definitions(fetch_part_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -552,6 +552,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunFetchPart(int seed, cons
         f.behaviour, control::AimmSkillCatalogue(),
         [&](const control::BehaviourState& state, int entry) {
           std::string outcome;
+          perception::StageTimer::ScopedStage whole(&timer, "skill." + state.skill);
           if (state.skill == "navigate") outcome = SkillNavigate(&run, &res);
           else if (state.skill == "dock") outcome = SkillDock(&run, &res);
           else if (state.skill == "undock") outcome = SkillUndock(&run, state.params, &res);
@@ -611,6 +612,8 @@ void MobileManipulatorRunner::ScoreFetch(const FetchRun& run, MobileManipulatorS
                                     {"behaviour_failed_state", run.trace.failed_state},
                                     {"behaviour_reason", run.trace.reason},
                                     {"steps", steps}});
+  res->report["metrics"] = M;
+  if (M.count("dock_position_error_m")) res->report["position_error_mm"] = 1000.0 * M.at("dock_position_error_m");
   res->success = success;
   res->outcome = success ? "touched the centroid" : why;
   res->behaviour_trace = run.trace;

@@ -178,7 +178,60 @@ std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
   o << "</table></section>";
   const std::string task = report_html::Str(j, "task");
   const bool navigation = task == "nav_dock";
-  if (task == "hand_eye_calibration") {
+  if (task == "fetch_part") {
+    o << "<section><h2>Per part, beside paper 002</h2><p>Each run fetches one part: navigation from the charging spot, "
+         "docking, the hand-eye calibration, the part's pose from the wrist camera's depth, the touch of its centroid "
+         "(success: the fingertip midpoint within the contact tolerance of the true centre of mass with a finger "
+         "touching the part, read from the simulator's contacts). ADD(S) is ADD for the asymmetric parts and ADD-S "
+         "for the symmetric ones (bold), accepted below 0.1 of the part's diameter. The reference's ADD(S) (Table 1) "
+         "is its network on synthetic test images; its successes (Table 2) are on the real robot.</p>"
+         "<table><tr><th>part</th><th>runs</th><th>successes</th><th>%</th><th>reference (Table 2)</th>"
+         "<th>ADD(S) accepted</th><th>ADD(S) mean (mm)</th><th>reference ADD(S) (Table 1, %)</th></tr>";
+    int runs = 0, ok = 0, ref_runs = 0, ref_ok = 0;
+    for (const auto& p : j.value("parts", nlohmann::json::array())) {
+      const int n = p.value("runs", 0), k = p.value("successes", 0);
+      runs += n;
+      ok += k;
+      ref_runs += p.value("reference_runs", 0);
+      ref_ok += p.value("reference_successes", 0);
+      const std::string name = EscapeXml(p.value("part", std::string()));
+      o << "<tr><td>" << (p.value("symmetric", false) ? "<b>" + name + "</b>" : name) << "</td><td class=\"num\">" << n
+        << "</td><td class=\"num\">" << k << "</td><td class=\"num\">" << Fixed(n ? 100.0 * k / n : NAN, 1)
+        << "</td><td class=\"num\">" << p.value("reference_successes", 0) << " / " << p.value("reference_runs", 0)
+        << "</td><td class=\"num\">" << p.value("add_s_accepted", 0) << " / " << p.value("estimated", 0)
+        << "</td><td class=\"num\">" << Fixed(Num(p, "add_s_mean_mm"), 1) << "</td><td class=\"num\">"
+        << Fixed(Num(p, "reference_add_s_percent"), 2) << "</td></tr>";
+    }
+    o << "<tr><td><b>total</b></td><td class=\"num\">" << runs << "</td><td class=\"num\">" << ok
+      << "</td><td class=\"num\">" << Fixed(runs ? 100.0 * ok / runs : NAN, 1) << "</td><td class=\"num\">" << ref_ok
+      << " / " << ref_runs << "</td><td></td><td></td><td></td></tr></table></section>";
+    o << "<section><h2>Behaviour</h2><p>The state machine of the scenario file (FlexBE-like, paper 002 Fig. 7) with the "
+         "number of runs that took each transition; red: where runs ended failed.</p><div class=\"scroll\">"
+      << j.value("behaviour_svg", std::string()) << "</div></section>";
+    o << "<section><h2>Navigation</h2><p>From the charging spot to the workstation's pre-docking pose, on the recorded "
+         "map.</p>"
+      << NavigationMapSvg(j) << "</section>";
+    o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>part</th><th>result</th>"
+         "<th>path through the behaviour</th><th>dock error (mm)</th><th>ADD(S) (mm)</th><th>TCP to centroid (mm)</th>"
+         "</tr>";
+    for (const auto& s : j.at("seeds")) {
+      const bool completed = s.value("completed", false);
+      const bool ok = completed && s.value("success", false);
+      std::string path;
+      for (const auto& st : s.value("steps", nlohmann::json::array())) {
+        path += (path.empty() ? "" : " &#8594; ") + EscapeXml(st.value("state", std::string())) + " (" +
+                EscapeXml(st.value("outcome", std::string())) + ")";
+      }
+      const nlohmann::json empty = nlohmann::json::object();
+      const nlohmann::json& m = s.contains("metrics") ? s["metrics"] : empty;
+      o << "<tr" << (ok ? "" : " class=\"failed\"") << "><td>" << s.value("seed", 0) << "</td><td>"
+        << EscapeXml(s.value("part", std::string())) << "</td><td>"
+        << EscapeXml(completed ? s.value("outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
+        << "</td><td>" << path << "</td><td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1)
+        << "</td><td class=\"num\">" << Fixed(Num(m, "pose_add_s_mm"), 1) << "</td><td class=\"num\">"
+        << Fixed(Num(m, "tcp_centroid_error_mm"), 1) << "</td></tr>";
+    }
+  } else if (task == "hand_eye_calibration") {
     o << "<section><h2>Hand-eye calibration</h2><p>Docked at the workstation, the right arm moves the wrist camera "
          "to viewpoints generated around a rough guess of the chessboard's pose (paper 002, Eq. 2-3); the corners found "
          "on each rendered image and the arm's forward kinematics go into a joint Ceres optimisation of the "

@@ -12,6 +12,7 @@
 
 #include "control/occupancy_grid_io.h"
 #include "scenarios/mobile_manipulator/config.h"
+#include "scenarios/mobile_manipulator/behaviour_diagram.h"
 #include "scenarios/mobile_manipulator/report_page.h"
 #include "scenarios/mobile_manipulator/runner.h"
 #include "scenarios/mobile_manipulator/scoring.h"
@@ -101,6 +102,13 @@ class MobileManipulatorScenario : public Scenario {
                          metric("consistency_translation_mm"), metric("consistency_rotation_mrad"), metric("views_used"),
                          metric("views_planned"));
     }
+    if (config_.task == MobileManipulatorScenarioConfig::Task::kFetchPart) {
+      std::string path;
+      for (const auto& st : r->behaviour_trace.steps) path += (path.empty() ? "" : " > ") + st.state + ":" + st.outcome;
+      return fmt::format("{}: {}; ADD(S) {:.1f} mm, TCP to centroid {:.1f} mm, dock {:.1f} mm; {}", r->part,
+                         r->success ? "SUCCESS" : "FAILED (" + r->outcome + ")", metric("pose_add_s_mm"),
+                         metric("tcp_centroid_error_mm"), 1000 * metric("dock_position_error_m"), path);
+    }
     if (config_.task == MobileManipulatorScenarioConfig::Task::kDockEnvelope) {
       return fmt::format("attack {:+.0f} deg at {:.2f} m: {} in {:.1f} s", metric("attack_angle_deg"),
                          metric("start_distance_m"), dock, metric("dock_time_s"));
@@ -151,7 +159,47 @@ class MobileManipulatorScenario : public Scenario {
       text += ".";
     }
     j["envelope_summary"] = text;
-    if (runner_ && config_.task == MobileManipulatorScenarioConfig::Task::kNavDock) {
+    const bool fetch = config_.task == MobileManipulatorScenarioConfig::Task::kFetchPart;
+    if (fetch) {
+      // The behaviour drawn with the transitions the runs took, and the per-part table beside paper 002's Tables 1-2.
+      std::vector<control::BehaviourTrace> traces;
+      for (const SeedResult* s : seeds) {
+        if (const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(s)) traces.push_back(r->behaviour_trace);
+      }
+      j["behaviour_svg"] = BehaviourDiagramSvg(config_.fetch.behaviour, traces);
+      // Paper 002: Table 1's ADD(S) per object (synthetic test images, %) and Table 2's executions / successes.
+      static const std::map<std::string, std::array<double, 3>> kReference = {
+          {"part_1", {5.12, 7, 6}}, {"part_2", {1.02, 4, 3}}, {"part_3", {86.05, 5, 5}},
+          {"part_4", {8.77, 3, 0}}, {"part_5", {68.89, 6, 6}}, {"part_6", {87.47, 5, 5}}};
+      j["parts"] = nlohmann::json::array();
+      for (const auto& part : config_.fetch.parts) {
+        int runs = 0, ok = 0, accepted = 0, estimated = 0;
+        double add_sum = 0.0;
+        for (const SeedResult* s : seeds) {
+          const auto* r = dynamic_cast<const MobileManipulatorSeedResult*>(s);
+          if (!r || r->part != part.model) continue;
+          ++runs;
+          const auto& m = r->record.metrics;
+          ok += m.count("fetch_success") && m.at("fetch_success") > 0.5;
+          if (m.count("pose_add_s_mm")) {
+            ++estimated;
+            add_sum += m.at("pose_add_s_mm");
+            accepted += m.count("pose_add_s_accepted") && m.at("pose_add_s_accepted") > 0.5;
+          }
+        }
+        nlohmann::json row = {{"part", part.model}, {"symmetric", part.symmetric}, {"runs", runs}, {"successes", ok},
+                              {"estimated", estimated}, {"add_s_accepted", accepted},
+                              {"add_s_mean_mm", estimated ? NumberOrNull(add_sum / estimated) : nlohmann::json()}};
+        const auto ref = kReference.find(part.model);
+        if (ref != kReference.end()) {
+          row["reference_add_s_percent"] = ref->second[0];
+          row["reference_runs"] = ref->second[1];
+          row["reference_successes"] = ref->second[2];
+        }
+        j["parts"].push_back(row);
+      }
+    }
+    if (runner_ && (config_.task == MobileManipulatorScenarioConfig::Task::kNavDock || fetch)) {
       // The recorded map and the planning map, as map_server files (ROS tools read them unchanged).
       fs::create_directories(out.Path("map"));
       control::WriteOccupancyGrid(runner_->recorded_map(), out.Path("map/recorded_map.yaml").string());
@@ -171,7 +219,7 @@ class MobileManipulatorScenario : public Scenario {
       j["map"] = {{"file", "map/planning_map.yaml"}, {"width", g.width}, {"height", g.height},
                   {"resolution", g.resolution}, {"origin", {g.origin_x, g.origin_y}},
                   {"png_base64", report_format::Base64(png)}};
-      j["task"] = "nav_dock";
+      j["task"] = fetch ? "fetch_part" : "nav_dock";
     } else if (config_.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
       j["task"] = "hand_eye_calibration";
     } else {
