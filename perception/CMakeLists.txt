@@ -5,12 +5,14 @@
 # No simulator dependency: the same code must run on the robot (shared/CONVENTIONS.md).
 # OpenCV's calib3d (PnP, chessboard corners, hand-eye) and contrib aruco are PRIVATE too: no public header
 # names their types.
-# PCL and Ceres are PRIVATE and confined to one .cc each (object_point_cloud_fusion.cc,
-# three_view_refinement.cc): their headers compile slowly and must not reach users of the library.
+# PCL and Ceres are PRIVATE and confined to a few .cc files (PCL: object_point_cloud_fusion.cc,
+# part_pose_estimator.cc, pose_error.cc; Ceres: three_view_refinement.cc, hand_eye_calibration.cc): their headers
+# compile slowly and must not reach users of the library.
 # PCL's io component optionally pulls in VTK, whose Debian config needs MPI for C (a language this
 # project does not enable) and which we do not use (PLY only): keep it out.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
-find_package(PCL 1.10 REQUIRED QUIET COMPONENTS common io filters)
+find_package(PCL 1.10 REQUIRED QUIET COMPONENTS common io filters kdtree search sample_consensus features
+  segmentation registration)
 find_package(Ceres REQUIRED)
 
 # The plain message types perception/ takes in (camera calibration, RGB-D frames, keypoint and box detections):
@@ -41,8 +43,13 @@ add_library(testbed_perception
   src/aruco_marker_pose.cc
   src/hand_eye_calibration.cc
   src/laser_localization.cc
+  src/part_pose_estimator.cc
+  src/pose_error.cc
 )
 add_library(testbed::perception ALIAS testbed_perception)
+# GCC 12 reports -Warray-bounds inside Eigen's umeyama as PCL's TransformationEstimationSVD (used by
+# SampleConsensusPrerejective) instantiates it: a known false positive of Eigen's unaligned SSE loads.
+set_source_files_properties(src/part_pose_estimator.cc PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
 target_include_directories(testbed_perception
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${OpenCV_INCLUDE_DIRS})
 target_include_directories(testbed_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

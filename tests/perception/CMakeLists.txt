@@ -16,7 +16,9 @@ foreach(name
     box_placement_test
     aruco_marker_pose_test
     hand_eye_calibration_test
-    laser_localization_test)
+    laser_localization_test
+    part_pose_estimator_test
+    pose_error_test)
   add_executable(perception_${name} ${name}.cc)
   target_link_libraries(perception_${name} PRIVATE testbed::perception GTest::gtest_main testbed_warnings)
   gtest_discover_tests(perception_${name} TEST_PREFIX "perception.")
