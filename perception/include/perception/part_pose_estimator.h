@@ -141,7 +141,7 @@ struct PartPoseResult {
   bool ok() const { return status == PartPoseStatus::kOk; }
 };
 
-// The model as the estimator uses it: on the voxel grid, with FPFH features and a kd-tree. Preparing it is most of
+// The model as the estimator uses it: on the voxel grid, with FPFH features. Preparing it is most of
 // the model's share of an estimate: prepare once per part and config, estimate many times. Cheap to copy (shared,
 // immutable). Throws std::invalid_argument from PartModel::Validate or PartPoseConfig::Validate.
 class PreparedPartModel {
