@@ -356,5 +356,7 @@
     <camera name="chessboard_view" pos="-8.87 3.71431 1.37662" xyaxes="1 0 0 0 0.766044 0.642788" fovy="45"/>
     <!-- above the table's near edge, looking down at 45 deg at the parts' half of the table, (-9.5, 4.1, 0.8) -->
     <camera name="part_table_view" pos="-9.5 3.62 1.28" xyaxes="1 0 0 0 0.707107 0.707107" fovy="50"/>
+    <!-- from the table's far side (+y), looking down at the parts' area (-9.5, 4.05, 0.82) past the docked robot's arm -->
+    <camera name="part_touch_view" pos="-9.5 4.9 1.2" xyaxes="-1 0 0 0 -0.408 0.913" fovy="45"/>
   </worldbody>
 </mujoco>

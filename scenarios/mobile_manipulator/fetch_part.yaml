@@ -29,6 +29,9 @@ hand_eye:
   width: 640
   height: 480
   arm: right
+  # The torso turned 40 deg toward the table: straight, the table lies near the right arm's base axis, where a tool
+  # pointing down cannot reach the table top (the UR's shoulder singularity); turned, every part pose is in reach.
+  torso_rotate_deg: -40
   views: 15
   guess_translation_mm: 30
   guess_rotation_deg: 5

@@ -148,6 +148,8 @@ void MobileManipulatorRunner::PrepareFetch(sim::GlContext& gl) {
     } catch (const std::invalid_argument& e) {
       throw ScenarioError(c.file, "fetch.parts[" + std::to_string(i) + "].model", e.what());
     }
+    // Model features once per part (about 0.2 s), not per estimate.
+    inst.prepared = std::make_shared<perception::PreparedPartModel>(inst.model, f.pose);
     I.parts.push_back(std::move(inst));
   }
 
@@ -382,6 +384,7 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
     DockingFrameView v;
     v.t = 1000 + run->estimate_attempts;
     v.rgb = &img.rgb;
+    v.docking_camera = false;
     v.state = "estimate view " + std::to_string(view);
     (*run->hook)(v);
   }
@@ -392,7 +395,7 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
   perception::PartPoseResult est;
   {
     perception::StageTimer::ScopedStage s(run->timer, "part_pose");
-    est = perception::EstimatePartPose(depth, cal.intrinsics, X_armbase_camera, up_armbase, part.model, f.pose,
+    est = perception::EstimatePartPose(depth, cal.intrinsics, X_armbase_camera, up_armbase, *part.prepared, f.pose,
                                        StreamSeed(run->seed, run->estimate_attempts, kPoseStream));
   }
   for (const auto& [stage, ms] : est.stage_ms) run->timer->Add("part_pose." + stage, ms);
@@ -460,7 +463,7 @@ std::string MobileManipulatorRunner::SkillGrasp(FetchRun* run, const std::map<st
     }
   };
   fingers(f.touch.finger_open_m, 0.5);
-  double closed_opening = 0.0, tcp_error = NAN;
+  double closed_opening = 0.0, tcp_error = NAN, tcp_arrival_error = NAN;
   int contacts = 0;
   double motion_s = 0.0;
   for (const auto& wp : plan.waypoints) {
@@ -473,11 +476,31 @@ std::string MobileManipulatorRunner::SkillGrasp(FetchRun* run, const std::map<st
       const Eigen::Vector3d com_world = world.BodyPose(part.body) * part.com_part;
       tcp_error = (world.SitePose(I.tcp_site).translation() - com_world).norm();
       contacts = world.ContactsAgainst(I.finger_geoms, {});
+      if (*run->hook && world.FindCamera("part_touch_view") >= 0) {
+        // For the saved frames: the touch seen from the scene's camera over the table.
+        sim::OffscreenRenderer& renderer = I.fetch_renderer ? *I.fetch_renderer : *I.wrist_renderer;
+        sim::RenderedImages view;
+        renderer.RenderRgbd(world, world.FindCamera("part_touch_view"), &view);
+        DockingFrameView v;
+        v.t = 2000 + run->grasp_attempts;
+        v.rgb = &view.rgb;
+        v.docking_camera = false;
+        v.state = "touch: TCP " + std::to_string(static_cast<int>(std::lround(1000 * tcp_arrival_error))) + " mm from the centroid, " +
+                  std::to_string(contacts) + " finger contacts";
+        (*run->hook)(v);
+      }
       fingers(f.touch.finger_open_m, 0.5);
       continue;
     }
-    perception::StageTimer::ScopedStage s(run->timer, "arm_motion");
-    if (auto failed = MoveArm(run, wp.q, &motion_s)) spdlog::debug("grasp: {} not settled: {}", wp.name, *failed);
+    {
+      perception::StageTimer::ScopedStage s(run->timer, "arm_motion");
+      if (auto failed = MoveArm(run, wp.q, &motion_s)) spdlog::debug("grasp: {} not settled: {}", wp.name, *failed);
+    }
+    if (wp.name == "contact") {
+      // Scoring: where the fingertip midpoint arrived, before the fingers close.
+      world.Forward();
+      tcp_arrival_error = (world.SitePose(I.tcp_site).translation() - world.BodyPose(part.body) * part.com_part).norm();
+    }
   }
   // 3. Retract to the stowed pose for driving.
   {
@@ -485,12 +508,16 @@ std::string MobileManipulatorRunner::SkillGrasp(FetchRun* run, const std::map<st
     MoveArm(run, run->q_stow, &motion_s);
   }
   fingers(0.0, 0.3);
-  const bool touched = contacts > 0 && tcp_error <= f.contact_tolerance_m;
-  M["tcp_centroid_error_mm"] = 1000.0 * tcp_error;
+  // The touch: the fingertip midpoint arrived within the tolerance of the centroid, and closing the fingers there
+  // touched the part. (Closing on one side of a part pushes the arm's servos aside; that is reported, not scored.)
+  const bool touched = contacts > 0 && tcp_arrival_error <= f.contact_tolerance_m;
+  M["tcp_centroid_error_mm"] = 1000.0 * tcp_arrival_error;
+  M["tcp_centroid_error_closed_mm"] = 1000.0 * tcp_error;
   M["finger_part_contacts"] = contacts;
   M["grasp_centroid_contact"] = touched ? 1.0 : 0.0;
   M["grasp_motion_s"] = motion_s;
-  step["tcp_centroid_error_mm"] = 1000.0 * tcp_error;
+  step["tcp_centroid_error_mm"] = 1000.0 * tcp_arrival_error;
+  step["tcp_centroid_error_closed_mm"] = 1000.0 * tcp_error;
   step["finger_part_contacts"] = contacts;
   step["finger_closed_opening_mm"] = 1000.0 * closed_opening;
   step["touched"] = touched;

@@ -204,6 +204,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
         DockingFrameView v;
         v.t = view;
         v.rgb = &rgb;
+        v.docking_camera = false;
         v.state = "view " + std::to_string(view) + (detected ? ": chessboard found" : ": chessboard NOT found");
         hook(v);
       };

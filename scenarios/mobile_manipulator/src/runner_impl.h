@@ -80,6 +80,7 @@ struct MobileManipulatorRunner::Impl {
     Eigen::Vector3d com_part = Eigen::Vector3d::Zero();  // centre of mass in the part frame
     std::shared_ptr<sim::InstanceGeometry> geometry;     // exact primitives (the CAD model)
     perception::PartModel model;                          // what the estimate skill matches against
+    std::shared_ptr<perception::PreparedPartModel> prepared;  // its features for the configured estimator
   };
   sim::SpecularSurfaceTable specular;  // per geom: the reflective materials of the model
   std::vector<PartInstance> parts;

@@ -91,7 +91,9 @@ const MetricCatalogue& MobileManipulatorMetrics() {
            "share of the reflective pixels in the wrist image that the specular model dropped"});
     c.Add({"specular_mean_bias_mm", "mm", Pooling::kMean, "mean depth bias of the reflective pixels it kept (multipath)"});
     c.Add({"tcp_centroid_error_mm", "mm", Pooling::kMean,
-           "true fingertip midpoint (site right_tcp) to the part's true centre of mass, fingers closed at contact"});
+           "true fingertip midpoint (site right_tcp) to the part's true centre of mass, arrived at contact, fingers open"});
+    c.Add({"tcp_centroid_error_closed_mm", "mm", Pooling::kMean,
+           "the same with the fingers closed on the part (a finger closing first pushes the arm's servos aside)"});
     c.Add({"finger_part_contacts", "count", Pooling::kMean, "finger-part contacts in the simulator with the fingers closed"});
     c.Add({"grasp_centroid_contact", "1", Pooling::kRate,
            "grasp-centroid contact: a finger touches the part and the fingertip midpoint is within the tolerance"});

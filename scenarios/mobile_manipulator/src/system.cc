@@ -35,7 +35,7 @@ DockingFrameHook FrameWriter(const fs::path& dir, int every) {
         cv::line(bgr, f.corners_px[i], f.corners_px[(i + 1) % 4], cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
       }
     }
-    cv::putText(bgr, f.state + (f.marker_found ? "" : " (marker not found)"), cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX,
+    cv::putText(bgr, f.state + (f.marker_found || !f.docking_camera ? "" : " (marker not found)"), cv::Point(8, 20), cv::FONT_HERSHEY_SIMPLEX,
                 0.55, cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06.2f.png", f.t);

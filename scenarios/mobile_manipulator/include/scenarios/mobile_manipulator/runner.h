@@ -45,6 +45,7 @@ struct DockingFrameView {
   bool marker_found = false;
   std::vector<cv::Point2d> corners_px;
   std::string state;
+  bool docking_camera = true;  // false: another camera's frame (wrist, the scene's), no marker expected
 };
 using DockingFrameHook = std::function<void(const DockingFrameView&)>;
 
