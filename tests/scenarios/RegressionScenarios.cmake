@@ -54,7 +54,8 @@ endforeach()
 foreach(scenario
     mobile_manipulator/dock_envelope
     mobile_manipulator/nav_dock
-    mobile_manipulator/hand_eye_calibration)
+    mobile_manipulator/hand_eye_calibration
+    mobile_manipulator/fetch_part)
   add_scenario_regression_test(${scenario})
 endforeach()
 

@@ -220,6 +220,21 @@ bad_mm="$scratch/aimm_unknown_key.yaml"
 sed 's/  rate_hz: 20/  rate_hzz: 20/' "$repo/scenarios/mobile_manipulator/dock_envelope.yaml" \
   | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
 expect_bad_input aimm_unknown_key "$bad_mm" "docking.rate_hzz" run "$bad_mm"
+# fetch_part: a part without a model, a behaviour state naming a skill the robot does not have, and a transition to a
+# state that does not exist.
+fetch="$repo/scenarios/mobile_manipulator/fetch_part.yaml"
+bad_mm="$scratch/aimm_unknown_part.yaml"
+sed 's/{model: part_2, runs: 4}/{model: part_9, runs: 4}/' "$fetch" \
+  | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
+expect_bad_input aimm_unknown_part "$bad_mm" "fetch.parts[1].model" run "$bad_mm"
+bad_mm="$scratch/aimm_unknown_skill.yaml"
+sed 's/{name: calibrate, skill: calibrate,/{name: calibrate, skill: calibrat,/' "$fetch" \
+  | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
+expect_bad_input aimm_unknown_skill "$bad_mm" "behaviour.states[3].skill" run "$bad_mm"
+bad_mm="$scratch/aimm_unknown_target.yaml"
+sed 's/transitions: {succeeded: finished, failed: failed}/transitions: {succeeded: deliver, failed: failed}/' "$fetch" \
+  | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
+expect_bad_input aimm_unknown_target "$bad_mm" "behaviour.states[7].transitions.succeeded" run "$bad_mm"
 
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed"

@@ -153,5 +153,80 @@ TEST_F(MobileManipulatorConfigTest, ShippedHandEyeLoadsAndHandEyeMistakesNameThe
   ExpectError(Yaml("nav_dock", "hand_eye: {views: 5}\n"), "hand_eye", "only for task");
 }
 
+// A small fetch_part file: two parts, the behaviour given by `behaviour` (a minimal valid one by default).
+std::string FetchYaml(const std::string& fetch_extra = "", const std::string& behaviour = "",
+                      const std::string& parts = "[{model: part_1, runs: 2}, {model: part_3, runs: 1, symmetric: true}]") {
+  const std::string b = !behaviour.empty() ? behaviour :
+      "behaviour:\n"
+      "  initial: calibrate\n"
+      "  states:\n"
+      "    - {name: calibrate, skill: calibrate, transitions: {succeeded: estimate, failed: failed}}\n"
+      "    - {name: estimate, skill: estimate, params: {view: 0},\n"
+      "       transitions: {succeeded: grasp, no_part: failed, poor_fit: failed}}\n"
+      "    - {name: grasp, skill: grasp, transitions: {succeeded: finished, unreachable: failed, missed: failed}}\n";
+  return Yaml("fetch_part", "fetch: {parts: " + parts + fetch_extra + "}\n", b);
+}
+
+TEST_F(MobileManipulatorConfigTest, ShippedFetchPartLoadsWithTableTwosSplitAndOneOfEachPartFirst) {
+  const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/fetch_part.yaml"));
+  EXPECT_EQ(c.task, MobileManipulatorScenarioConfig::Task::kFetchPart);
+  ASSERT_EQ(c.fetch.parts.size(), 6u);
+  EXPECT_EQ(c.seeds, 30);  // paper 002 Table 2: 30 executions
+  const std::vector<int> runs = {7, 4, 5, 3, 6, 5};
+  std::vector<int> counted(6, 0);
+  for (int s = 1; s <= c.seeds; ++s) {
+    const int p = c.fetch.PartOfSeed(s);
+    ++counted[p];
+    if (s <= 6) EXPECT_EQ(p, s - 1) << "the first six seeds are one of each part";
+  }
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(c.fetch.parts[k].runs, runs[k]);
+    EXPECT_EQ(counted[k], runs[k]) << c.fetch.parts[k].model;
+  }
+  EXPECT_TRUE(c.fetch.parts[2].symmetric && c.fetch.parts[4].symmetric && c.fetch.parts[5].symmetric);
+  EXPECT_FALSE(c.fetch.parts[3].symmetric);
+  EXPECT_FALSE(c.fetch.behaviour.states.empty());
+  EXPECT_EQ(c.fetch.behaviour.initial, "navigate");
+}
+
+TEST_F(MobileManipulatorConfigTest, FetchPartMistakesNameTheField) {
+  const auto ok = LoadMobileManipulatorScenario(Write(FetchYaml()));
+  EXPECT_EQ(ok.seeds, 3);
+  EXPECT_EQ(ok.fetch.PartOfSeed(1), 0);
+  EXPECT_EQ(ok.fetch.PartOfSeed(2), 1);
+  EXPECT_EQ(ok.fetch.PartOfSeed(3), 0);
+  ExpectError(FetchYaml("", "", "[{model: part_9}]"), "fetch.parts[0].model", "unknown part");
+  ExpectError(FetchYaml("", "", "[{model: part_1}, {model: part_1}]"), "fetch.parts[1].model", "twice");
+  ExpectError(FetchYaml("", "", "[{model: part_1, runs: 0}]"), "fetch.parts[0].runs");
+  ExpectError(FetchYaml("", "", "[]"), "fetch.parts");
+  ExpectError(FetchYaml(", views: [{elevation_deg: 120}]"), "fetch.views[0].elevation_deg");
+  ExpectError(FetchYaml(", gripper: 1"), "fetch.gripper", "unknown key");
+  ExpectError(FetchYaml(", pose: {min_fitness: 2}"), "fetch.pose.min_fitness");
+  ExpectError(Yaml("fetch_part", "fetch: {parts: [{model: part_1}]}\n"), "behaviour", "required");
+  // The behaviour: an unknown skill, an unknown target, an outcome without a transition, an unreachable state.
+  ExpectError(FetchYaml("", "behaviour: {initial: a, states: [{name: a, skill: teleport, transitions: {}}]}\n"),
+              "behaviour.states[0].skill", "teleport");
+  ExpectError(FetchYaml("", "behaviour: {initial: a, states: [{name: a, skill: undock,"
+                            " transitions: {succeeded: b, failed: failed}}]}\n"),
+              "behaviour.states[0].transitions.succeeded", "b");
+  ExpectError(FetchYaml("", "behaviour: {initial: a, states: [{name: a, skill: undock,"
+                            " transitions: {succeeded: finished}}]}\n"),
+              "behaviour.states[0].transitions.failed");
+  ExpectError(FetchYaml("", "behaviour: {initial: a, states: [{name: a, skill: undock,"
+                            " transitions: {succeeded: finished, failed: failed}},"
+                            " {name: b, skill: undock, transitions: {succeeded: finished, failed: failed}}]}\n"),
+              "behaviour.states[1]", "unreachable");
+  // The grasp must use the calibration the robot estimated: an estimate without a calibrate state is refused.
+  ExpectError(FetchYaml("", "behaviour: {initial: e, states: [{name: e, skill: estimate,"
+                            " transitions: {succeeded: finished, no_part: failed, poor_fit: failed}}]}\n"),
+              "behaviour.states", "calibrate");
+  ExpectError(FetchYaml("", "behaviour: {initial: c, states: ["
+                            "{name: c, skill: calibrate, transitions: {succeeded: e, failed: failed}},"
+                            "{name: e, skill: estimate, params: {view: 3},"
+                            " transitions: {succeeded: finished, no_part: failed, poor_fit: failed}}]}\n"),
+              "behaviour.states[1].params.view", "viewpoint");
+  ExpectError(Yaml("nav_dock", "fetch: {parts: [{model: part_1}]}\n"), "fetch", "only for task");
+}
+
 }  // namespace
 }  // namespace scenarios
