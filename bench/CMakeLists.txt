@@ -1,5 +1,6 @@
 # Benchmarks, not tests: they print tables and ratios, nothing asserts on time.
 find_package(benchmark REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # Frame pipeline at the reference's two input sizes and the real-time factor of furniture/two_chairs_swap,
 # printed beside the reference's execution-speed table (Table IV).
@@ -29,3 +30,10 @@ target_link_libraries(specular_depth_bench PRIVATE testbed::sim testbed_warnings
 add_executable(fetch_part_bench fetch_part_bench.cc)
 target_link_libraries(fetch_part_bench PRIVATE testbed::mobile_manipulator testbed_warnings)
 target_compile_definitions(fetch_part_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The part pose estimator replayed on wrist-camera depth dumped from aimm/fetch_part (or the test fixtures): status,
+# fitness, rmse, free-space share and ADD(S) per image, and the acceptance test on the true and on wrong poses.
+add_executable(part_pose_replay part_pose_replay.cc)
+target_link_libraries(part_pose_replay PRIVATE testbed::sim testbed::perception nlohmann_json::nlohmann_json
+                      opencv_imgcodecs opencv_imgproc testbed_warnings)
+target_compile_definitions(part_pose_replay PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

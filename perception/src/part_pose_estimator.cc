@@ -196,7 +196,8 @@ struct ScoringContext {
 // share of model points that the image contradicts: in front of the front-most surface measured in the 3 x 3
 // pixels around their projection (the camera saw past them; the window keeps points on a silhouette seen edge-on
 // from rounding onto the background), or under the table.
-void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_m, Hypothesis* h) {
+void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_m, Hypothesis* h,
+           std::vector<Eigen::Vector3d>* violating = nullptr) {
   const Eigen::Matrix4f T = h->X_part_frame;
   if (!T.allFinite()) {  // never chosen
     *h = Hypothesis{T, h->from_prior};
@@ -221,6 +222,7 @@ void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_
     const Eigen::Vector3d p_model(m.x, m.y, m.z);
     if (c.plane_n.dot(X_frame_part * p_model) + c.plane_d < -margin) {
       ++violations;
+      if (violating) violating->push_back(X_frame_part * p_model);
       continue;
     }
     const Eigen::Vector3d p_camera = X_camera_part * p_model;
@@ -236,7 +238,10 @@ void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_
         if (row[u] > 0.0f) front = std::min(front, row[u]);  // dropouts and NaN give no evidence
       }
     }
-    if (std::isfinite(front) && static_cast<double>(front) > p_camera.z() + margin) ++violations;
+    if (std::isfinite(front) && static_cast<double>(front) > p_camera.z() + margin) {
+      ++violations;
+      if (violating) violating->push_back(X_frame_part * p_model);
+    }
   }
   const int n_scene = static_cast<int>(scene.size());
   h->inliers = inliers;
@@ -244,6 +249,17 @@ void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_
   h->rmse_m = inliers > 0 ? std::sqrt(sum2 / inliers) : std::numeric_limits<double>::infinity();
   h->violation = c.model->empty() ? 0.0 : static_cast<double>(violations) / static_cast<double>(c.model->size());
   h->score = h->fitness - c.config->free_space_weight * h->violation;
+}
+
+// Why a scored hypothesis fails the acceptance thresholds (empty: it passes).
+std::string Rejection(const Hypothesis& h, const PartPoseConfig& config) {
+  std::ostringstream why;
+  if (h.fitness < config.min_fitness) why << "fitness " << h.fitness << " < " << config.min_fitness << "; ";
+  if (h.rmse_m > config.max_rmse_m) why << "rmse " << h.rmse_m << " m > " << config.max_rmse_m << "; ";
+  if (h.violation > config.max_free_space_violation) {
+    why << "free-space violation " << h.violation << " > " << config.max_free_space_violation << "; ";
+  }
+  return why.str();
 }
 
 // Every n-th point, n chosen so that at most max_points remain (deterministic).
@@ -455,30 +471,34 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
   return result;
 }
 
-PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
-                                const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
-                                const PreparedPartModel& prepared, const PartPoseConfig& config, uint64_t seed) {
+namespace {
+
+// Throws std::invalid_argument on inputs that EstimatePartPose and ScorePartPose cannot use; `who` names the call.
+void CheckInputs(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const Eigen::Vector3d& up_in_frame,
+                 const PreparedPartModel& prepared, const PartPoseConfig& config, const char* who) {
   config.Validate();
   if (prepared.voxel_m() != config.voxel_m || prepared.fpfh_radius_m() != config.fpfh_radius_m) {
-    throw std::invalid_argument("EstimatePartPose: the model was prepared for voxel_m " +
+    throw std::invalid_argument(std::string(who) + ": the model was prepared for voxel_m " +
                                 std::to_string(prepared.voxel_m()) + ", fpfh_radius_m " +
                                 std::to_string(prepared.fpfh_radius_m()) + ", not this config's");
   }
-  const PartModel& model = prepared.model();
   if (depth.empty() || depth.type() != CV_32FC1) {
-    throw std::invalid_argument("EstimatePartPose: depth must be a non-empty CV_32FC1 image (metres)");
+    throw std::invalid_argument(std::string(who) + ": depth must be a non-empty CV_32FC1 image (metres)");
   }
   if (depth.cols != intrinsics.width || depth.rows != intrinsics.height) {
-    throw std::invalid_argument("EstimatePartPose: depth is " + std::to_string(depth.cols) + "x" +
+    throw std::invalid_argument(std::string(who) + ": depth is " + std::to_string(depth.cols) + "x" +
                                 std::to_string(depth.rows) + ", the intrinsics say " +
                                 std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
   }
-  if (!(up_in_frame.norm() > 0.0)) throw std::invalid_argument("EstimatePartPose: up_in_frame must be non-zero");
-  const Eigen::Vector3d up = up_in_frame.normalized();
+  if (!(up_in_frame.norm() > 0.0)) throw std::invalid_argument(std::string(who) + ": up_in_frame must be non-zero");
+}
 
-  PartPoseResult result;
-  Stopwatch watch;
-
+// The stages before registration, shared by the estimate and the scoring of a given pose: lift, table, cluster.
+// Fills result's cloud_points, table_plane, cluster_points and stage_ms; on failure its status and message, and
+// returns false. *part: the chosen cluster, in the frame.
+bool SegmentPart(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& X_frame_camera,
+                 const Eigen::Vector3d& up, const PartModel& model, const PartPoseConfig& config, Stopwatch& watch,
+                 PartPoseResult* result, Eigen::Vector3d* plane_n_out, double* plane_d_out, Cloud::Ptr part) {
   // ---- Lift: valid pixels to the frame, cropped, on the voxel grid.
   Cloud::Ptr lifted(new Cloud);
   {
@@ -505,8 +525,8 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     grid.setInputCloud(lifted);
     grid.filter(*cloud);
   }
-  result.cloud_points = static_cast<int>(cloud->size());
-  result.stage_ms["lift"] = watch.Lap();
+  result->cloud_points = static_cast<int>(cloud->size());
+  result->stage_ms["lift"] = watch.Lap();
 
   // ---- Table: the dominant plane perpendicular to up.
   Eigen::Vector3d plane_n = up;
@@ -526,14 +546,14 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
       seg.setInputCloud(cloud);
       seg.segment(inliers, coefficients);
     }
-    result.stage_ms["table"] = watch.Lap();
+    result->stage_ms["table"] = watch.Lap();
     if (static_cast<int>(inliers.indices.size()) < config.table_min_points || coefficients.values.size() != 4) {
-      result.status = PartPoseStatus::kNoTable;
+      result->status = PartPoseStatus::kNoTable;
       std::ostringstream why;
       why << "no plane within " << config.table_max_angle_rad << " rad of up with " << config.table_min_points
           << " inliers (" << inliers.indices.size() << " of " << cloud->size() << " points)";
-      result.message = why.str();
-      return result;
+      result->message = why.str();
+      return false;
     }
     Eigen::Vector3d n(coefficients.values[0], coefficients.values[1], coefficients.values[2]);
     double d = coefficients.values[3];
@@ -546,13 +566,13 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     }
     // The optimised coefficients can leave the angle window; a table tilted that far is not the table.
     if (std::acos(std::min(1.0, n.dot(up))) > config.table_max_angle_rad + 1e-6) {
-      result.status = PartPoseStatus::kNoTable;
-      result.message = "the plane found is tilted beyond table_max_angle_rad from up";
-      return result;
+      result->status = PartPoseStatus::kNoTable;
+      result->message = "the plane found is tilted beyond table_max_angle_rad from up";
+      return false;
     }
     plane_n = n;
     plane_d = d;
-    result.table_plane << n, d;
+    result->table_plane << n, d;
   }
 
   // ---- Cluster: what lies above the table, grouped; the group of the part's size.
@@ -561,7 +581,6 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     const double h = plane_n.dot(Eigen::Vector3d(p.x, p.y, p.z)) + plane_d;
     if (h > config.above_table_min_m && h < config.above_table_max_m) above->push_back(p);
   }
-  Cloud::Ptr part(new Cloud);
   {
     std::vector<pcl::PointIndices> clusters;
     if (!above->empty()) {
@@ -598,43 +617,71 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
       best = static_cast<int>(k);
       best_size = indices.size();
     }
-    result.stage_ms["cluster"] = watch.Lap();
+    result->stage_ms["cluster"] = watch.Lap();
     if (best < 0) {
-      result.status = PartPoseStatus::kNoCluster;
+      result->status = PartPoseStatus::kNoCluster;
       std::ostringstream why;
       why << clusters.size() << " cluster(s) of >= " << config.min_cluster_points << " points above the table ("
           << above->size() << " points), none " << min_extent << "-" << max_extent << " m across";
-      result.message = why.str();
-      return result;
+      result->message = why.str();
+      return false;
     }
     for (const auto i : clusters[static_cast<size_t>(best)].indices) part->push_back((*above)[static_cast<size_t>(i)]);
-    result.cluster_points = static_cast<int>(part->size());
+    result->cluster_points = static_cast<int>(part->size());
+  }
+  *plane_n_out = plane_n;
+  *plane_d_out = plane_d;
+  return true;
+}
+
+// The cluster's points that have a normal (toward the camera), the rest (too few neighbours for a plane: specks,
+// stray flying pixels) dropped.
+CloudN::Ptr WithNormals(const Cloud& part, const Eigen::Vector3d& camera_in_frame, double radius_m) {
+  Cloud::Ptr input(new Cloud(part));
+  pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
+  pcl::PointCloud<pcl::Normal> normals;
+  estimation.setInputCloud(input);
+  estimation.setSearchMethod(tree);
+  estimation.setRadiusSearch(radius_m);
+  estimation.setViewPoint(static_cast<float>(camera_in_frame.x()), static_cast<float>(camera_in_frame.y()),
+                          static_cast<float>(camera_in_frame.z()));
+  estimation.compute(normals);
+  CloudN::Ptr scene(new CloudN);
+  for (size_t i = 0; i < input->size(); ++i) {
+    if (!std::isfinite(normals[i].normal_x)) continue;
+    PointN p;
+    p.getVector3fMap() = (*input)[i].getVector3fMap();
+    p.normal_x = normals[i].normal_x;
+    p.normal_y = normals[i].normal_y;
+    p.normal_z = normals[i].normal_z;
+    scene->push_back(p);
+  }
+  return scene;
+}
+
+}  // namespace
+
+PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                                const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
+                                const PreparedPartModel& prepared, const PartPoseConfig& config, uint64_t seed) {
+  CheckInputs(depth, intrinsics, up_in_frame, prepared, config, "EstimatePartPose");
+  const PartModel& model = prepared.model();
+  const Eigen::Vector3d up = up_in_frame.normalized();
+  PartPoseResult result;
+  Stopwatch watch;
+  Eigen::Vector3d plane_n;
+  double plane_d = 0.0;
+  Cloud::Ptr part(new Cloud);
+  if (!SegmentPart(depth, intrinsics, X_frame_camera, up, model, config, watch, &result, &plane_n, &plane_d, part)) {
+    return result;
   }
 
   // ---- Features: scene normals toward the camera, FPFH (the model's come prepared).
-  const Eigen::Vector3d camera_in_frame = X_frame_camera.translation();
-  CloudN::Ptr scene(new CloudN);
+  const CloudN::Ptr scene = WithNormals(*part, X_frame_camera.translation(), config.normal_radius_m);
   Features::Ptr scene_features(new Features);  // at source_indices
   pcl::IndicesPtr source_indices(new pcl::Indices);
   {
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-    pcl::PointCloud<pcl::Normal> normals;
-    estimation.setInputCloud(part);
-    estimation.setSearchMethod(tree);
-    estimation.setRadiusSearch(config.normal_radius_m);
-    estimation.setViewPoint(static_cast<float>(camera_in_frame.x()), static_cast<float>(camera_in_frame.y()),
-                            static_cast<float>(camera_in_frame.z()));
-    estimation.compute(normals);
-    for (size_t i = 0; i < part->size(); ++i) {
-      if (!std::isfinite(normals[i].normal_x)) continue;  // too few neighbours for a plane
-      PointN p;
-      p.getVector3fMap() = (*part)[i].getVector3fMap();
-      p.normal_x = normals[i].normal_x;
-      p.normal_y = normals[i].normal_y;
-      p.normal_z = normals[i].normal_z;
-      scene->push_back(p);
-    }
     // Only the points the global registration samples need a feature (each consensus check looks all of them up
     // in the model, so they are thinned to global_max_points); their neighbourhoods span the whole cluster.
     const size_t max = static_cast<size_t>(config.global_max_points);
@@ -774,15 +821,52 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
   result.hypotheses = static_cast<int>(hypotheses.size());
   result.from_table_prior = chosen.from_prior;
 
-  std::ostringstream why;
-  if (chosen.fitness < config.min_fitness) why << "fitness " << chosen.fitness << " < " << config.min_fitness << "; ";
-  if (chosen.rmse_m > config.max_rmse_m) why << "rmse " << chosen.rmse_m << " m > " << config.max_rmse_m << "; ";
-  if (chosen.violation > config.max_free_space_violation) {
-    why << "free-space violation " << chosen.violation << " > " << config.max_free_space_violation << "; ";
-  }
-  result.message = why.str();
+  result.message = Rejection(chosen, config);
   result.status = result.message.empty() ? PartPoseStatus::kOk : PartPoseStatus::kPoorFit;
   return result;
+}
+
+PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                            const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
+                            const PreparedPartModel& prepared, const PartPoseConfig& config,
+                            const Eigen::Isometry3d& X_frame_part) {
+  CheckInputs(depth, intrinsics, up_in_frame, prepared, config, "ScorePartPose");
+  PartPoseScore out;
+  PartPoseResult segmented;
+  Stopwatch watch;
+  Eigen::Vector3d plane_n;
+  double plane_d = 0.0;
+  Cloud::Ptr part(new Cloud);
+  if (!SegmentPart(depth, intrinsics, X_frame_camera, up_in_frame.normalized(), prepared.model(), config, watch,
+                   &segmented, &plane_n, &plane_d, part)) {
+    out.status = segmented.status;
+    out.message = segmented.message;
+    return out;
+  }
+  out.table_plane = segmented.table_plane;
+  const CloudN::Ptr scene = WithNormals(*part, X_frame_camera.translation(), config.normal_radius_m);
+  out.cluster_points = static_cast<int>(scene->size());
+  const CloudN& model_cloud = *prepared.impl_->cloud;
+  const NearestGrid model_grid(model_cloud, config.inlier_distance_m);
+  ScoringContext context;
+  context.depth = &depth;
+  context.intrinsics = &intrinsics;
+  context.X_camera_frame = X_frame_camera.inverse();
+  context.plane_n = plane_n;
+  context.plane_d = plane_d;
+  context.model = &model_cloud;
+  context.model_grid = &model_grid;
+  context.config = &config;
+  Hypothesis h;
+  h.X_part_frame = X_frame_part.inverse().matrix().cast<float>();
+  Score(context, *scene, config.inlier_distance_m, &h, &out.violating_points);
+  out.inliers = h.inliers;
+  out.fitness = h.fitness;
+  out.rmse_m = h.rmse_m;
+  out.free_space_violation = h.violation;
+  out.message = Rejection(h, config);
+  out.status = out.message.empty() ? PartPoseStatus::kOk : PartPoseStatus::kPoorFit;
+  return out;
 }
 
 }  // namespace perception

@@ -141,6 +141,8 @@ struct PartPoseResult {
   bool ok() const { return status == PartPoseStatus::kOk; }
 };
 
+struct PartPoseScore;  // below
+
 // The model as the estimator uses it: on the voxel grid, with FPFH features. Preparing it is most of
 // the model's share of an estimate: prepare once per part and config, estimate many times. Cheap to copy (shared,
 // immutable). Throws std::invalid_argument from PartModel::Validate or PartPoseConfig::Validate.
@@ -158,6 +160,9 @@ class PreparedPartModel {
   friend PartPoseResult EstimatePartPose(const cv::Mat&, const CameraIntrinsics&, const Eigen::Isometry3d&,
                                          const Eigen::Vector3d&, const PreparedPartModel&, const PartPoseConfig&,
                                          uint64_t);
+  friend PartPoseScore ScorePartPose(const cv::Mat&, const CameraIntrinsics&, const Eigen::Isometry3d&,
+                                            const Eigen::Vector3d&, const PreparedPartModel&, const PartPoseConfig&,
+                                            const Eigen::Isometry3d&);
 };
 
 // depth: CV_32FC1 metres along the optical axis, 0 or NaN invalid (the wrist ToF camera, OpenCV optical frame).
@@ -177,5 +182,29 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
 PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
                                 const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
                                 const PreparedPartModel& model, const PartPoseConfig& config, uint64_t seed);
+
+// The acceptance test of EstimatePartPose applied to a given pose: the same lifting, table and cluster, then the
+// fitness, rmse and free-space violation of X_frame_part against them and the same thresholds. For checking that
+// the test tells a right pose from a wrong one (turned, shifted), and for diagnosing a rejected estimate.
+struct PartPoseScore {
+  // kOk: the pose passes; kPoorFit: it does not (message says why); kNoTable / kNoCluster: nothing to score against.
+  PartPoseStatus status = PartPoseStatus::kNoTable;
+  std::string message;
+  Eigen::Vector4d table_plane = Eigen::Vector4d::Zero();
+  int cluster_points = 0;  // with a normal: the points the estimate is scored on
+  int inliers = 0;
+  double fitness = 0.0;
+  double rmse_m = 0.0;
+  double free_space_violation = 0.0;
+  std::vector<Eigen::Vector3d> violating_points;  // the model points (voxel grid) the image contradicts, in the frame
+
+  bool accepted() const { return status == PartPoseStatus::kOk; }
+};
+
+// Throws std::invalid_argument as EstimatePartPose does.
+PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                            const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
+                            const PreparedPartModel& model, const PartPoseConfig& config,
+                            const Eigen::Isometry3d& X_frame_part);
 
 }  // namespace perception
