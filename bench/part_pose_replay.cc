@@ -244,9 +244,10 @@ int main(int argc, char** argv) {
     if (std::getenv("PART_POSE_REPLAY_VERBOSE")) {
       const Eigen::Vector3d n = r.table_plane.head<3>();
       const double tilt = std::acos(std::min(1.0, std::abs(r.X_frame_part.linear().col(2).dot(n)))) * 180.0 / M_PI;
-      std::printf("    cloud %d cluster %d inliers %d hyps %d global %d prior %d tilt %.1f deg, origin %.1f mm over the "
-                  "table, centroid error %.1f mm\n",
-                  r.cloud_points, r.cluster_points, r.inliers, r.hypotheses, r.global_converged, r.from_table_prior, tilt,
+      std::printf("    cloud %d candidates %d cluster %d inliers %d in view %.2f checked %.2f (true %.2f %.2f) hyps %d "
+                  "global %d prior %d tilt %.1f deg, origin %.1f mm over the table, centroid error %.1f mm\n",
+                  r.cloud_points, r.candidates, r.cluster_points, r.inliers, r.in_view_share, r.checked_share,
+                  truth.in_view_share, truth.checked_share, r.hypotheses, r.global_converged, r.from_table_prior, tilt,
                   1000 * (n.dot(r.X_frame_part.translation()) + r.table_plane[3]),
                   1000 * (r.p_frame_centroid - e.X_frame_part_true * model.centroid).norm());
       for (const auto& [stage, t] : r.stage_ms) std::printf("    %s %.1f ms", stage.c_str(), t);

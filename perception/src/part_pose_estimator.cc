@@ -177,7 +177,9 @@ struct Hypothesis {
   int inliers = 0;
   double fitness = 0.0;
   double rmse_m = 0.0;
-  double violation = 0.0;
+  double violation = 0.0;  // of the checked model points
+  double in_view = 0.0;    // share of the model points in the image
+  double checked = 0.0;    // share of the model points the free-space test could check
 };
 
 // Everything the scoring needs, fixed for one estimate.
@@ -193,9 +195,15 @@ struct ScoringContext {
 };
 
 // Fitness and rmse of the scene points against the placed model (inliers within inlier_distance_m), and the
-// share of model points that the image contradicts: in front of the front-most surface measured in the 3 x 3
-// pixels around their projection (the camera saw past them; the window keeps points on a silhouette seen edge-on
-// from rounding onto the background), or under the table.
+// free-space test of the placed model's points against the image. A point under the table contradicts it. A point
+// in the image is checked against the front-most surface measured in the 3 x 3 pixels around its projection (the
+// window keeps points on a silhouette seen edge-on from rounding onto the background): measured farther than the
+// point by more than the margin, the camera saw past it. Not checked, for want of evidence either way, where the
+// 5 x 5 pixels around hold an invalid one (a dropout, the ToF's near-range limit, a specular hole: the surface
+// that did not return may be the nearer one, and beside such a hole a pose or calibration error of a pixel or two
+// lands a correct point on the background) or span more than free_space_edge_jump_m (a depth edge: the same, and
+// the ToF's flying pixels lie in between). The violation is the share of the checked points; in_view the share of
+// all that project into the image (away from its 2-pixel border).
 void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_m, Hypothesis* h,
            std::vector<Eigen::Vector3d>* violating = nullptr) {
   const Eigen::Matrix4f T = h->X_part_frame;
@@ -216,12 +224,15 @@ void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_
   const Eigen::Isometry3d X_frame_part(T.cast<double>().inverse());
   const Eigen::Isometry3d X_camera_part = c.X_camera_frame * X_frame_part;
   const double margin = c.config->free_space_margin_m;
+  const float edge_jump = static_cast<float>(c.config->free_space_edge_jump_m);
   const cv::Mat& depth = *c.depth;
-  int violations = 0;
+  int violations = 0, checked = 0, in_view = 0;
   for (const PointN& m : *c.model) {
     const Eigen::Vector3d p_model(m.x, m.y, m.z);
     if (c.plane_n.dot(X_frame_part * p_model) + c.plane_d < -margin) {
       ++violations;
+      ++checked;
+      ++in_view;  // whether in the image or not, the table says no
       if (violating) violating->push_back(X_frame_part * p_model);
       continue;
     }
@@ -230,25 +241,41 @@ void Score(const ScoringContext& c, const CloudN& scene, double inlier_distance_
     const Eigen::Vector2d px = c.intrinsics->Project(p_camera);
     const int u0 = static_cast<int>(std::lround(px.x()));
     const int v0 = static_cast<int>(std::lround(px.y()));
-    if (u0 < 1 || v0 < 1 || u0 >= depth.cols - 1 || v0 >= depth.rows - 1) continue;
-    float front = std::numeric_limits<float>::infinity();
-    for (int v = v0 - 1; v <= v0 + 1; ++v) {
+    if (u0 < 2 || v0 < 2 || u0 >= depth.cols - 2 || v0 >= depth.rows - 2) continue;
+    ++in_view;
+    float front = std::numeric_limits<float>::infinity();  // over the 3 x 3 window
+    float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;  // over the 5 x 5 window
+    bool complete = true;
+    for (int v = v0 - 2; v <= v0 + 2 && complete; ++v) {
       const float* row = depth.ptr<float>(v);
-      for (int u = u0 - 1; u <= u0 + 1; ++u) {
-        if (row[u] > 0.0f) front = std::min(front, row[u]);  // dropouts and NaN give no evidence
+      for (int u = u0 - 2; u <= u0 + 2; ++u) {
+        const float z = row[u];
+        if (!(z > 0.0f)) {  // a pixel that returned nothing may be the nearer surface: no evidence here
+          complete = false;
+          break;
+        }
+        lo = std::min(lo, z);
+        hi = std::max(hi, z);
+        if (std::abs(u - u0) <= 1 && std::abs(v - v0) <= 1) front = std::min(front, z);
       }
     }
-    if (std::isfinite(front) && static_cast<double>(front) > p_camera.z() + margin) {
+    if (!complete || hi - lo > edge_jump) continue;
+    ++checked;
+    if (static_cast<double>(front) > p_camera.z() + margin) {
       ++violations;
       if (violating) violating->push_back(X_frame_part * p_model);
     }
   }
   const int n_scene = static_cast<int>(scene.size());
+  const double n_model = static_cast<double>(std::max<size_t>(1, c.model->size()));
   h->inliers = inliers;
   h->fitness = n_scene > 0 ? static_cast<double>(inliers) / n_scene : 0.0;
   h->rmse_m = inliers > 0 ? std::sqrt(sum2 / inliers) : std::numeric_limits<double>::infinity();
-  h->violation = c.model->empty() ? 0.0 : static_cast<double>(violations) / static_cast<double>(c.model->size());
-  h->score = h->fitness - c.config->free_space_weight * h->violation;
+  h->violation = checked > 0 ? static_cast<double>(violations) / checked : 0.0;
+  h->in_view = in_view / n_model;
+  h->checked = checked / n_model;
+  // What lies outside the image weighs like a violation: the views are planned to have the whole part in them.
+  h->score = h->fitness - c.config->free_space_weight * (h->violation + (1.0 - h->in_view));
 }
 
 // Why a scored hypothesis fails the acceptance thresholds (empty: it passes).
@@ -258,6 +285,9 @@ std::string Rejection(const Hypothesis& h, const PartPoseConfig& config) {
   if (h.rmse_m > config.max_rmse_m) why << "rmse " << h.rmse_m << " m > " << config.max_rmse_m << "; ";
   if (h.violation > config.max_free_space_violation) {
     why << "free-space violation " << h.violation << " > " << config.max_free_space_violation << "; ";
+  }
+  if (h.in_view < config.min_in_view_share) {
+    why << "in view " << h.in_view << " < " << config.min_in_view_share << " of the model; ";
   }
   return why.str();
 }
@@ -447,6 +477,9 @@ void PartPoseConfig::Validate() const {
   if (!(max_free_space_violation >= 0.0 && max_free_space_violation <= 1.0)) {
     Bad("max_free_space_violation", "in [0, 1]");
   }
+  if (!(free_space_edge_jump_m > 0.0)) Bad("free_space_edge_jump_m", "> 0");
+  if (!(min_in_view_share >= 0.0 && min_in_view_share <= 1.0)) Bad("min_in_view_share", "in [0, 1]");
+  if (max_candidate_clusters < 1) Bad("max_candidate_clusters", ">= 1");
 }
 
 const char* ToString(PartPoseStatus status) {
@@ -473,6 +506,16 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
 
 namespace {
 
+// Largest squared distance between a point of a and one of b, stopping early once it exceeds stop2.
+float MaxDistance2(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b, float stop2) {
+  float best = 0.0f;
+  for (const Eigen::Vector3f& p : a) {
+    for (const Eigen::Vector3f& q : b) best = std::max(best, (p - q).squaredNorm());
+    if (best > stop2) return best;
+  }
+  return best;
+}
+
 // Throws std::invalid_argument on inputs that EstimatePartPose and ScorePartPose cannot use; `who` names the call.
 void CheckInputs(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const Eigen::Vector3d& up_in_frame,
                  const PreparedPartModel& prepared, const PartPoseConfig& config, const char* who) {
@@ -494,11 +537,13 @@ void CheckInputs(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const
 }
 
 // The stages before registration, shared by the estimate and the scoring of a given pose: lift, table, cluster.
-// Fills result's cloud_points, table_plane, cluster_points and stage_ms; on failure its status and message, and
-// returns false. *part: the chosen cluster, in the frame.
+// Fills result's cloud_points, table_plane and stage_ms; on failure its status and message, and
+// returns false. *candidates: the groups of points above the table that may be the part, in the frame, the larger
+// first.
 bool SegmentPart(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& X_frame_camera,
                  const Eigen::Vector3d& up, const PartModel& model, const PartPoseConfig& config, Stopwatch& watch,
-                 PartPoseResult* result, Eigen::Vector3d* plane_n_out, double* plane_d_out, Cloud::Ptr part) {
+                 PartPoseResult* result, Eigen::Vector3d* plane_n_out, double* plane_d_out,
+                 std::vector<Cloud::Ptr>* candidates) {
   // ---- Lift: valid pixels to the frame, cropped, on the voxel grid.
   Cloud::Ptr lifted(new Cloud);
   {
@@ -582,52 +627,106 @@ bool SegmentPart(const cv::Mat& depth, const CameraIntrinsics& intrinsics, const
     if (h > config.above_table_min_m && h < config.above_table_max_m) above->push_back(p);
   }
   {
+    // Fragments: dropouts (the ToF's near range cutting off a tall part's top, specular holes) split one part into
+    // pieces, so groups are taken smaller than a part and merged below.
     std::vector<pcl::PointIndices> clusters;
     if (!above->empty()) {
       pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
       tree->setInputCloud(above);
       pcl::EuclideanClusterExtraction<pcl::PointXYZ> extraction;
       extraction.setClusterTolerance(config.cluster_tolerance_m);
-      extraction.setMinClusterSize(config.min_cluster_points);
+      extraction.setMinClusterSize(std::max(1, config.min_cluster_points / 4));
       extraction.setMaxClusterSize(std::numeric_limits<int>::max());
       extraction.setSearchMethod(tree);
       extraction.setInputCloud(above);
       extraction.extract(clusters);
     }
-    // Extent: the cluster's largest point distance (exact on up to 1500 points, evenly thinned beyond: a partial
+    // Extent: the largest point distance (exact on up to 1500 points per fragment, evenly thinned beyond: a partial
     // view of the part never spans more than the part's diameter).
     const double max_extent = config.max_cluster_extent_factor * model.diameter_m + 2.0 * config.voxel_m;
     const double min_extent = config.min_cluster_extent_factor * model.diameter_m;
-    int best = -1;
-    size_t best_size = 0;
-    for (size_t k = 0; k < clusters.size(); ++k) {
-      const auto& indices = clusters[k].indices;
-      if (indices.size() <= best_size) continue;  // only a larger cluster can win
-      const size_t step = indices.size() / 1500 + 1;
+    const float max_extent2 = static_cast<float>(max_extent * max_extent);
+    struct Fragment {
+      const pcl::PointIndices* indices;
       std::vector<Eigen::Vector3f> sample;
-      for (size_t j = 0; j < indices.size(); j += step) {
-        sample.push_back((*above)[static_cast<size_t>(indices[j])].getVector3fMap());
+    };
+    std::vector<Fragment> fragments;
+    int too_large = 0;
+    for (const pcl::PointIndices& cluster : clusters) {
+      Fragment f{&cluster, {}};
+      const size_t step = cluster.indices.size() / 1500 + 1;
+      for (size_t j = 0; j < cluster.indices.size(); j += step) {
+        f.sample.push_back((*above)[static_cast<size_t>(cluster.indices[j])].getVector3fMap());
       }
-      float extent2 = 0.0f;
-      for (size_t a = 0; a < sample.size(); ++a) {
-        for (size_t b = a + 1; b < sample.size(); ++b) extent2 = std::max(extent2, (sample[a] - sample[b]).squaredNorm());
+      if (MaxDistance2(f.sample, f.sample, max_extent2) > max_extent2) {
+        ++too_large;
+        continue;
       }
-      const double extent = std::sqrt(static_cast<double>(extent2));
-      if (extent > max_extent || extent < min_extent) continue;
-      best = static_cast<int>(k);
-      best_size = indices.size();
+      fragments.push_back(std::move(f));
     }
+    // Groups: the largest fragment left, with every other that keeps the group within max_extent (largest first).
+    std::stable_sort(fragments.begin(), fragments.end(), [](const Fragment& a, const Fragment& b) {
+      return a.indices->indices.size() > b.indices->indices.size();
+    });
+    const Eigen::Isometry3f X_camera_frame = X_frame_camera.inverse().cast<float>();
+    const float border_px = static_cast<float>(2 * config.depth_stride_px);
+    std::vector<bool> used(fragments.size(), false);
+    std::vector<Cloud::Ptr> groups;
+    int too_small = 0, cut = 0;
+    for (size_t i = 0; i < fragments.size(); ++i) {
+      if (used[i]) continue;
+      used[i] = true;
+      std::vector<Eigen::Vector3f> sample = fragments[i].sample;
+      std::vector<size_t> members{i};
+      for (size_t j = i + 1; j < fragments.size(); ++j) {
+        if (used[j] || MaxDistance2(sample, fragments[j].sample, max_extent2) > max_extent2) continue;
+        used[j] = true;
+        members.push_back(j);
+        sample.insert(sample.end(), fragments[j].sample.begin(), fragments[j].sample.end());
+      }
+      Cloud::Ptr g(new Cloud);
+      for (const size_t m : members) {
+        for (const auto k : fragments[m].indices->indices) g->push_back((*above)[static_cast<size_t>(k)]);
+      }
+      const double extent = std::sqrt(static_cast<double>(MaxDistance2(sample, sample, max_extent2)));
+      if (extent < min_extent || static_cast<int>(g->size()) < config.min_cluster_points) {
+        ++too_small;
+        continue;
+      }
+      // Cut by the image's border, a group may be part of something larger than the part that the extent test
+      // cannot bound (a wall beyond the table, a tray): not a candidate. Views are planned to hold the whole part.
+      bool truncated = false;
+      for (const Eigen::Vector3f& q : sample) {
+        const Eigen::Vector3f c = X_camera_frame * q;
+        if (c.z() <= 0.0f) continue;
+        const Eigen::Vector2d px = intrinsics.Project(c.cast<double>());
+        if (px.x() < border_px || px.y() < border_px || px.x() > intrinsics.width - 1 - border_px ||
+            px.y() > intrinsics.height - 1 - border_px) {
+          truncated = true;
+          break;
+        }
+      }
+      if (truncated) {
+        ++cut;
+        continue;
+      }
+      groups.push_back(std::move(g));
+    }
+    std::stable_sort(groups.begin(), groups.end(),
+                     [](const Cloud::Ptr& a, const Cloud::Ptr& b) { return a->size() > b->size(); });
     result->stage_ms["cluster"] = watch.Lap();
-    if (best < 0) {
+    if (groups.empty()) {
       result->status = PartPoseStatus::kNoCluster;
       std::ostringstream why;
-      why << clusters.size() << " cluster(s) of >= " << config.min_cluster_points << " points above the table ("
-          << above->size() << " points), none " << min_extent << "-" << max_extent << " m across";
+      why << clusters.size() << " group(s) of >= " << std::max(1, config.min_cluster_points / 4)
+          << " points above the table (" << above->size() << " points): " << too_large << " wider than "
+          << max_extent << " m, the rest merged into " << too_small << " narrower than " << min_extent
+          << " m or of fewer than " << config.min_cluster_points << " points and " << cut
+          << " cut by the image's border";
       result->message = why.str();
       return false;
     }
-    for (const auto i : clusters[static_cast<size_t>(best)].indices) part->push_back((*above)[static_cast<size_t>(i)]);
-    result->cluster_points = static_cast<int>(part->size());
+    *candidates = std::move(groups);
   }
   *plane_n_out = plane_n;
   *plane_d_out = plane_d;
@@ -660,25 +759,19 @@ CloudN::Ptr WithNormals(const Cloud& part, const Eigen::Vector3d& camera_in_fram
   return scene;
 }
 
-}  // namespace
-
-PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
-                                const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
-                                const PreparedPartModel& prepared, const PartPoseConfig& config, uint64_t seed) {
-  CheckInputs(depth, intrinsics, up_in_frame, prepared, config, "EstimatePartPose");
-  const PartModel& model = prepared.model();
-  const Eigen::Vector3d up = up_in_frame.normalized();
-  PartPoseResult result;
-  Stopwatch watch;
-  Eigen::Vector3d plane_n;
-  double plane_d = 0.0;
-  Cloud::Ptr part(new Cloud);
-  if (!SegmentPart(depth, intrinsics, X_frame_camera, up, model, config, watch, &result, &plane_n, &plane_d, part)) {
-    return result;
-  }
-
+// Registration, refinement and scoring of one candidate cluster (the stages after SegmentPart). Fills result's
+// pose, status and report fields and adds to its stage_ms; *score: the chosen hypothesis's (for ranking candidates).
+void EstimateOnCluster(const Cloud& part, const Eigen::Isometry3d& X_frame_camera, const PartModel& model,
+                       const CloudN::Ptr& model_cloud, const Features::Ptr& model_features, double model_min_z,
+                       const ScoringContext& context, const PartPoseConfig& config, uint64_t seed, Stopwatch& watch,
+                       PartPoseResult* result, double* score) {
+  const Eigen::Vector3d& plane_n = context.plane_n;
+  const double plane_d = context.plane_d;
+  const NearestGrid& model_grid = *context.model_grid;
+  *score = -std::numeric_limits<double>::infinity();
   // ---- Features: scene normals toward the camera, FPFH (the model's come prepared).
-  const CloudN::Ptr scene = WithNormals(*part, X_frame_camera.translation(), config.normal_radius_m);
+  const CloudN::Ptr scene = WithNormals(part, X_frame_camera.translation(), config.normal_radius_m);
+  result->cluster_points = static_cast<int>(scene->size());
   Features::Ptr scene_features(new Features);  // at source_indices
   pcl::IndicesPtr source_indices(new pcl::Indices);
   {
@@ -688,15 +781,13 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     const size_t step = std::max<size_t>(1, (scene->size() + max - 1) / max);
     for (size_t i = 0; i < scene->size(); i += step) source_indices->push_back(static_cast<int>(i));
     ComputeFpfh(scene, config.fpfh_radius_m, scene_features.get(), source_indices);
-    result.stage_ms["features"] = watch.Lap();
+    result->stage_ms["features"] += watch.Lap();
   }
   if (static_cast<int>(scene->size()) < config.min_cluster_points) {
-    result.status = PartPoseStatus::kNoCluster;
-    result.message = "the cluster has too few points with a normal";
-    return result;
+    result->status = PartPoseStatus::kNoCluster;
+    result->message = "the cluster has too few points with a normal";
+    return;
   }
-  const CloudN::Ptr& model_cloud = prepared.impl_->cloud;
-
   // ---- Global registration: the scene cluster onto the model (X_part_frame).
   std::vector<Hypothesis> hypotheses;
   {
@@ -706,7 +797,7 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     align.setInputSource(source);
     align.setSourceFeatures(scene_features);
     align.setInputTarget(model_cloud);
-    align.setTargetFeatures(prepared.impl_->features);
+    align.setTargetFeatures(model_features);
     align.setMaximumIterations(config.global_max_iterations);
     align.setNumberOfSamples(3);
     align.setCorrespondenceRandomness(config.global_correspondence_randomness);
@@ -721,24 +812,24 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
       std::srand(static_cast<unsigned>(seed ^ (seed >> 32)));
       align.align(aligned);
     }
-    result.global_converged = align.hasConverged();
-    if (result.global_converged) {
+    result->global_converged = align.hasConverged();
+    if (result->global_converged) {
       Hypothesis h;
       h.X_part_frame = align.getFinalTransformation();
       hypotheses.push_back(h);
     }
-    result.stage_ms["global"] = watch.Lap();
+    result->stage_ms["global"] += watch.Lap();
   }
 
   // ---- Table-prior hypotheses: resting on the base, the global yaw and evenly spaced ones.
   if (config.table_prior_yaws > 0) {
-    const double min_z = prepared.impl_->min_z;
+    const double min_z = model_min_z;
     Eigen::Vector4f centre4;
     pcl::compute3DCentroid(*scene, centre4);
     const Eigen::Vector3d centre = centre4.head<3>().cast<double>();
     const Eigen::Matrix3d R_up = RotationBetween(Eigen::Vector3d::UnitZ(), plane_n);
     std::vector<Eigen::Matrix3d> rotations;
-    if (result.global_converged) {
+    if (result->global_converged) {
       // The global rotation with its tilt removed: the yaw of its model x about the table normal.
       const Eigen::Matrix3d R = Eigen::Isometry3d(hypotheses.front().X_part_frame.cast<double>().inverse()).linear();
       const Eigen::Vector3d x_in_plane = R.col(0) - plane_n.dot(R.col(0)) * plane_n;
@@ -760,25 +851,15 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     }
   }
   if (hypotheses.empty()) {
-    result.status = PartPoseStatus::kRegistrationFailed;
-    result.message = "SampleConsensusPrerejective did not converge and the table prior is off";
-    result.stage_ms["icp"] = watch.Lap();
-    return result;
+    result->status = PartPoseStatus::kRegistrationFailed;
+    result->message = "SampleConsensusPrerejective did not converge and the table prior is off";
+    result->stage_ms["icp"] += watch.Lap();
+    return;
   }
 
   // ---- Refinement and scoring, in rounds of growing cost: every hypothesis a few ICP steps on a sparse cluster;
   // the global one and the best table_prior_refined of the prior's more on a denser one; the best of those on all
   // of it.
-  const NearestGrid model_grid(*model_cloud, std::max(config.icp_max_correspondence_m, config.inlier_distance_m));
-  ScoringContext context;
-  context.depth = &depth;
-  context.intrinsics = &intrinsics;
-  context.X_camera_frame = X_frame_camera.inverse();
-  context.plane_n = plane_n;
-  context.plane_d = plane_d;
-  context.model = model_cloud.get();
-  context.model_grid = &model_grid;
-  context.config = &config;
   const CloudN::Ptr thinned = Thin(*scene, config.hypothesis_max_points);
   const CloudN::Ptr sparse = Thin(*scene, config.screen_max_points);
   for (Hypothesis& h : hypotheses) {
@@ -791,7 +872,7 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
     if (a.from_prior != b.from_prior) return !a.from_prior;
     return a.score > b.score;
   });
-  const size_t n_global = result.global_converged ? 1 : 0;
+  const size_t n_global = result->global_converged ? 1 : 0;
   hypotheses.resize(std::min(hypotheses.size(), n_global + static_cast<size_t>(config.table_prior_refined)));
   size_t best = 0;
   for (size_t i = 0; i < hypotheses.size(); ++i) {
@@ -806,24 +887,86 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
                                config.icp_final_correspondence_m, config.final_icp_iterations);
   Score(context, *scene, config.inlier_distance_m, &chosen);
   if (chosen.score < hypotheses[best].score) chosen = hypotheses[best];  // the final round made it worse
-  result.stage_ms["icp"] = watch.Lap();
+  result->stage_ms["icp"] += watch.Lap();
 
   Eigen::Isometry3d X_frame_part(chosen.X_part_frame.cast<double>().inverse());
   // Orthonormalise: the float chain leaves the rotation slightly off.
   X_frame_part.linear() = Eigen::Quaterniond(X_frame_part.linear()).normalized().toRotationMatrix();
   if (model.symmetric) X_frame_part = CanonicalYaw(X_frame_part);
-  result.X_frame_part = X_frame_part;
-  result.p_frame_centroid = X_frame_part * model.centroid;
-  result.inliers = chosen.inliers;
-  result.fitness = chosen.fitness;
-  result.rmse_m = chosen.rmse_m;
-  result.free_space_violation = chosen.violation;
-  result.hypotheses = static_cast<int>(hypotheses.size());
-  result.from_table_prior = chosen.from_prior;
+  result->X_frame_part = X_frame_part;
+  result->p_frame_centroid = X_frame_part * model.centroid;
+  result->inliers = chosen.inliers;
+  result->fitness = chosen.fitness;
+  result->rmse_m = chosen.rmse_m;
+  result->free_space_violation = chosen.violation;
+  result->hypotheses = static_cast<int>(hypotheses.size());
+  result->from_table_prior = chosen.from_prior;
 
-  result.message = Rejection(chosen, config);
-  result.status = result.message.empty() ? PartPoseStatus::kOk : PartPoseStatus::kPoorFit;
-  return result;
+  result->in_view_share = chosen.in_view;
+  result->checked_share = chosen.checked;
+  result->message = Rejection(chosen, config);
+  result->status = result->message.empty() ? PartPoseStatus::kOk : PartPoseStatus::kPoorFit;
+  *score = chosen.score;
+}
+
+
+// Whether candidate a's result is preferable to b's: accepted before rejected before failed, then the higher score.
+bool Better(const PartPoseResult& a, double score_a, const PartPoseResult& b, double score_b) {
+  auto rank = [](PartPoseStatus s) { return s == PartPoseStatus::kOk ? 2 : s == PartPoseStatus::kPoorFit ? 1 : 0; };
+  if (rank(a.status) != rank(b.status)) return rank(a.status) > rank(b.status);
+  return score_a > score_b;
+}
+
+}  // namespace
+
+PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                                const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
+                                const PreparedPartModel& prepared, const PartPoseConfig& config, uint64_t seed) {
+  CheckInputs(depth, intrinsics, up_in_frame, prepared, config, "EstimatePartPose");
+  const PartModel& model = prepared.model();
+  const Eigen::Vector3d up = up_in_frame.normalized();
+  PartPoseResult result;
+  Stopwatch watch;
+  Eigen::Vector3d plane_n;
+  double plane_d = 0.0;
+  std::vector<Cloud::Ptr> candidates;
+  if (!SegmentPart(depth, intrinsics, X_frame_camera, up, model, config, watch, &result, &plane_n, &plane_d,
+                   &candidates)) {
+    return result;
+  }
+  const CloudN::Ptr& model_cloud = prepared.impl_->cloud;
+  const NearestGrid model_grid(*model_cloud, std::max(config.icp_max_correspondence_m, config.inlier_distance_m));
+  ScoringContext context;
+  context.depth = &depth;
+  context.intrinsics = &intrinsics;
+  context.X_camera_frame = X_frame_camera.inverse();
+  context.plane_n = plane_n;
+  context.plane_d = plane_d;
+  context.model = model_cloud.get();
+  context.model_grid = &model_grid;
+  context.config = &config;
+  // The candidates in order until one passes: the part is usually the first (a whole view of the right size), so
+  // the others cost only when it fails (another object of the part's size, the part cut by the image's border).
+  PartPoseResult best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  std::map<std::string, double> stage_ms = result.stage_ms;
+  const size_t n = std::min(candidates.size(), static_cast<size_t>(config.max_candidate_clusters));
+  for (size_t k = 0; k < n; ++k) {
+    PartPoseResult r = result;
+    r.stage_ms = stage_ms;
+    double score = 0.0;
+    EstimateOnCluster(*candidates[k], X_frame_camera, model, model_cloud, prepared.impl_->features,
+                      prepared.impl_->min_z, context, config, seed, watch, &r, &score);
+    stage_ms = r.stage_ms;
+    if (k == 0 || Better(r, score, best, best_score)) {
+      best = r;
+      best_score = score;
+    }
+    if (best.ok()) break;
+  }
+  best.stage_ms = stage_ms;
+  best.candidates = static_cast<int>(candidates.size());
+  return best;
 }
 
 PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
@@ -836,15 +979,28 @@ PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrin
   Stopwatch watch;
   Eigen::Vector3d plane_n;
   double plane_d = 0.0;
-  Cloud::Ptr part(new Cloud);
+  std::vector<Cloud::Ptr> candidates;
   if (!SegmentPart(depth, intrinsics, X_frame_camera, up_in_frame.normalized(), prepared.model(), config, watch,
-                   &segmented, &plane_n, &plane_d, part)) {
+                   &segmented, &plane_n, &plane_d, &candidates)) {
     out.status = segmented.status;
     out.message = segmented.message;
     return out;
   }
   out.table_plane = segmented.table_plane;
-  const CloudN::Ptr scene = WithNormals(*part, X_frame_camera.translation(), config.normal_radius_m);
+  // The candidate the pose claims: the one whose centre lies nearest the placed model's centroid.
+  const Eigen::Vector3f claimed = (X_frame_part * prepared.model().centroid).cast<float>();
+  size_t nearest = 0;
+  float nearest2 = std::numeric_limits<float>::infinity();
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    Eigen::Vector4f centre;
+    pcl::compute3DCentroid(*candidates[k], centre);
+    const float d2 = (centre.head<3>() - claimed).squaredNorm();
+    if (d2 < nearest2) {
+      nearest2 = d2;
+      nearest = k;
+    }
+  }
+  const CloudN::Ptr scene = WithNormals(*candidates[nearest], X_frame_camera.translation(), config.normal_radius_m);
   out.cluster_points = static_cast<int>(scene->size());
   const CloudN& model_cloud = *prepared.impl_->cloud;
   const NearestGrid model_grid(model_cloud, config.inlier_distance_m);
@@ -864,6 +1020,8 @@ PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrin
   out.fitness = h.fitness;
   out.rmse_m = h.rmse_m;
   out.free_space_violation = h.violation;
+  out.in_view_share = h.in_view;
+  out.checked_share = h.checked;
   out.message = Rejection(h, config);
   out.status = out.message.empty() ? PartPoseStatus::kOk : PartPoseStatus::kPoorFit;
   return out;

@@ -55,13 +55,19 @@ struct PartPoseConfig {
   double above_table_min_m = 0.004;   // >= 0: a point belongs to the part above this height over the plane
   double above_table_max_m = 0.2;     // > above_table_min_m: the gripper's fingers and anything taller drop out
 
-  // --- Clusters (pcl::EuclideanClusterExtraction)
+  // --- Clusters (pcl::EuclideanClusterExtraction). Dropouts (the ToF's near-range limit cutting off a tall part's
+  // top, specular holes) split a part into fragments: fragments of at least min_cluster_points / 4 are grouped with
+  // those that keep the group within the largest extent below, and a group is a candidate for the part.
   double cluster_tolerance_m = 0.006;  // > 0: two voxels
-  int min_cluster_points = 60;         // >= 1
+  int min_cluster_points = 60;         // >= 1: of a group
   // A cluster wider than this times the model's diameter (plus two voxels) is not the part.
   double max_cluster_extent_factor = 1.3;  // > 0
   // Nor one narrower than this times the diameter (a speck of noise, a cable end).
   double min_cluster_extent_factor = 0.25;  // in [0, max_cluster_extent_factor)
+  // A group the image's border cuts is not a candidate (it may belong to something larger). Candidates are tried
+  // in turn, the larger first, until one gives a pose that passes the acceptance test; the best of those tried is
+  // reported otherwise.
+  int max_candidate_clusters = 3;  // >= 1
 
   // --- Features (scene normals by pcl::NormalEstimation toward the camera; pcl::FPFHEstimation)
   double normal_radius_m = 0.008;  // > 0
@@ -96,13 +102,21 @@ struct PartPoseConfig {
 
   // --- Scoring and acceptance
   double inlier_distance_m = 0.005;  // > 0: a scene point within this of the placed model is an inlier
-  // A placed model point in front of the measured surface by more than this, or under the table by more than
-  // this, contradicts the image (free space): such points weigh against a hypothesis.
-  double free_space_margin_m = 0.008;  // > 0
-  double free_space_weight = 1.0;      // >= 0: score = fitness - weight * violating share of model points
-  double min_fitness = 0.6;            // [0, 1]: below is kPoorFit
-  double max_rmse_m = 0.003;           // > 0: above is kPoorFit
-  double max_free_space_violation = 0.15;  // [0, 1]: above is kPoorFit
+  // A placed model point in front of the front-most surface measured in the 3 x 3 pixels around its projection by
+  // more than this, or under the table by more than this, contradicts the image (free space). Points whose 5 x 5
+  // pixels hold an invalid one (dropouts, the near-range limit, specular holes: the surface that did not return may
+  // be the nearer one) or span more than free_space_edge_jump_m (a depth edge: where a pose or calibration error of
+  // a pixel or two lands a correct point on the background, and flying pixels lie) are not checked.
+  double free_space_margin_m = 0.008;     // > 0
+  double free_space_edge_jump_m = 0.02;   // > 0: above the ToF noise's spread over 5 x 5 pixels at 0.6 m
+  // score = fitness - weight * (violating share of the checked model points + share outside the image)
+  double free_space_weight = 1.0;  // >= 0
+  double min_fitness = 0.6;        // [0, 1]: below is kPoorFit
+  double max_rmse_m = 0.003;       // > 0: above is kPoorFit
+  double max_free_space_violation = 0.15;  // [0, 1]: of the checked model points; above is kPoorFit
+  // The image must be able to check the pose: below this share of the model's points projecting into it (a model
+  // fitted to a cluster at the border, mostly beyond it) is kPoorFit.
+  double min_in_view_share = 0.8;  // [0, 1]
 
   void Validate() const;
 };
@@ -126,12 +140,17 @@ struct PartPoseResult {
   Eigen::Vector3d p_frame_centroid = Eigen::Vector3d::Zero();  // the model's centroid, placed
   Eigen::Vector4d table_plane = Eigen::Vector4d::Zero();  // (n, d): n.p + d = 0 for p on the table, n up
   int cloud_points = 0;    // after lifting, cropping and the voxel grid
-  int cluster_points = 0;  // of the chosen cluster
+  int cluster_points = 0;  // of the chosen cluster, with a normal (what fitness is counted on)
   int inliers = 0;         // cluster points within inlier_distance_m of the placed model
   double fitness = 0.0;    // inliers / cluster_points
   double rmse_m = 0.0;     // of the inliers
-  double free_space_violation = 0.0;  // share of model points contradicting the image (see the config)
-  int hypotheses = 0;      // refined by ICP
+  double free_space_violation = 0.0;  // share of the checked model points contradicting the image (see the config)
+  double in_view_share = 0.0;  // of the model's points (voxel grid) projecting into the image
+  // Of them checked for free space: where dropouts leave a hole (a tall part's top within the ToF's near-range
+  // limit, specular holes) little is, and the acceptance rests on fitness and rmse.
+  double checked_share = 0.0;
+  int candidates = 0;      // clusters that could be the part (tried in turn, at most max_candidate_clusters)
+  int hypotheses = 0;      // refined by ICP (on the reported candidate)
   bool global_converged = false;  // SampleConsensusPrerejective found a pose
   bool from_table_prior = false;  // the chosen pose started from a table-prior hypothesis
   // Milliseconds per stage: model (preparing the model, when not given prepared), lift, table, cluster, features
@@ -183,8 +202,9 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
                                 const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& up_in_frame,
                                 const PreparedPartModel& model, const PartPoseConfig& config, uint64_t seed);
 
-// The acceptance test of EstimatePartPose applied to a given pose: the same lifting, table and cluster, then the
-// fitness, rmse and free-space violation of X_frame_part against them and the same thresholds. For checking that
+// The acceptance test of EstimatePartPose applied to a given pose: the same lifting, table and candidate clusters,
+// then the fitness, rmse, free-space violation and view shares of X_frame_part against the candidate nearest its
+// centroid, and the same thresholds. For checking that
 // the test tells a right pose from a wrong one (turned, shifted), and for diagnosing a rejected estimate.
 struct PartPoseScore {
   // kOk: the pose passes; kPoorFit: it does not (message says why); kNoTable / kNoCluster: nothing to score against.
@@ -196,6 +216,8 @@ struct PartPoseScore {
   double fitness = 0.0;
   double rmse_m = 0.0;
   double free_space_violation = 0.0;
+  double in_view_share = 0.0;
+  double checked_share = 0.0;
   std::vector<Eigen::Vector3d> violating_points;  // the model points (voxel grid) the image contradicts, in the frame
 
   bool accepted() const { return status == PartPoseStatus::kOk; }
