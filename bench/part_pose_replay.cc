@@ -1,7 +1,7 @@
 // Replays the part pose estimator (perception/part_pose_estimator.h) on wrist-camera depth images dumped from
 // aimm/fetch_part (paper 002, Sec. 2.2 and 4: the AIMM's ToF camera on the workshop table) and prints, per image,
 // the status, fitness, rmse, free-space share and ADD(S) against 0.1 d, plus the same acceptance test applied to
-// the true pose and to wrong poses (turned 90 deg, shifted 3 cm). A tool, not a test: it asserts nothing.
+// the true pose and to wrong poses (turned, tipped over, shifted 1-3 cm: those beyond 0.1 d of the truth). A tool, not a test: it asserts nothing.
 // The model is what the scenario gives the estimator: sim::InstanceGeometry::SampleSurface(0.0025) of the part
 // alone, its body's centre of mass, ModelDiameter of its mesh.
 //   part_pose_replay [--data DIR] [--seed N] [--png OUT_DIR] [--fixture BASE OUT_DIR]...
@@ -129,6 +129,32 @@ void DrawViolations(const Estimate& e, const perception::PartModel& model, const
   for (const Eigen::Vector3d& p : score.violating_points) draw(p, cv::Scalar(0, 0, 255));
 }
 
+// Poses near the true one that are wrong: turned about up through the centroid by 30, 90 and 180 deg (not for a
+// symmetric part), tipped 90 deg about its own x and y axes, shifted 1, 2 and 3 cm in four horizontal directions.
+std::vector<Eigen::Isometry3d> WrongPoses(const perception::PartModel& model, const Eigen::Isometry3d& X_true,
+                                          const Eigen::Vector3d& up_in_frame) {
+  const Eigen::Vector3d c = X_true * model.centroid;
+  const Eigen::Vector3d up = up_in_frame.normalized();
+  auto about = [&](double angle, const Eigen::Vector3d& axis) {
+    return Eigen::Isometry3d(Eigen::Translation3d(c) * Eigen::AngleAxisd(angle, axis) * Eigen::Translation3d(-c) *
+                             X_true);
+  };
+  std::vector<Eigen::Isometry3d> out;
+  if (!model.symmetric) {
+    for (const double deg : {30.0, 90.0, 180.0}) out.push_back(about(deg * M_PI / 180.0, up));
+  }
+  out.push_back(about(M_PI / 2, X_true.linear().col(0)));
+  out.push_back(about(M_PI / 2, X_true.linear().col(1)));
+  const Eigen::Vector3d x = X_true.linear().col(0);
+  const Eigen::Vector3d h = (x - x.dot(up) * up).normalized();
+  for (const double d : {0.01, 0.02, 0.03}) {
+    for (const Eigen::Vector3d& dir : {h, up.cross(h), Eigen::Vector3d(-h), Eigen::Vector3d(-up.cross(h))}) {
+      out.push_back(Eigen::Translation3d(d * dir) * X_true);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -181,7 +207,7 @@ int main(int argc, char** argv) {
   const perception::PartPoseConfig config;
   std::map<std::string, std::unique_ptr<perception::PreparedPartModel>> prepared;
   std::printf("%-28s %-10s %6s %6s %6s %8s %6s %3s %7s | %-26s | %s\n", "estimate", "status", "fit", "rmse", "free",
-              "ADD(S)", "0.1d", "acc", "ms", "true pose: fit rmse free ok", "wrong poses accepted (rot90 / 3cm)");
+              "ADD(S)", "0.1d", "acc", "ms", "true pose: fit rmse free ok", "wrong poses (A: accepted)");
   int ok = 0, accepted = 0, wrong_accepted = 0, wrong_total = 0;
   double ms_total = 0.0;
   for (const std::string& base : bases) {
@@ -214,25 +240,22 @@ int main(int argc, char** argv) {
     // The acceptance test on the true pose and on wrong ones (about the model's centroid, in the frame).
     const perception::PartPoseScore truth =
         perception::ScorePartPose(e.depth, e.intrinsics, e.X_frame_camera, e.up, pm, config, e.X_frame_part_true);
+    // Wrong poses, each scored by the acceptance test: 'A' accepted though beyond 0.1 d of the truth (a false
+    // accept), '.' rejected; perturbations that stay within 0.1 d are not counted.
     std::string wrong;
-    const Eigen::Vector3d c = e.X_frame_part_true * model.centroid;
-    const Eigen::Vector3d axis_up = e.up.normalized();
-    const Eigen::Vector3d axis_side = e.X_frame_part_true.linear().col(0);
-    std::vector<Eigen::Isometry3d> wrongs;
-    if (!model.symmetric) {  // a symmetric part turned about its own axis is the same pose
-      Eigen::Isometry3d Rz = Eigen::Isometry3d::Identity();
-      Rz.linear() = Eigen::AngleAxisd(M_PI / 2, axis_up).toRotationMatrix();
-      wrongs.push_back(Eigen::Translation3d(c) * Rz * Eigen::Translation3d(-c) * e.X_frame_part_true);
-    }
-    Eigen::Isometry3d Rx = Eigen::Isometry3d::Identity();
-    Rx.linear() = Eigen::AngleAxisd(M_PI / 2, axis_side).toRotationMatrix();
-    wrongs.push_back(Eigen::Translation3d(c) * Rx * Eigen::Translation3d(-c) * e.X_frame_part_true);
-    const Eigen::Vector3d horizontal = (axis_side - axis_side.dot(axis_up) * axis_up).normalized();
-    wrongs.push_back(Eigen::Translation3d(0.03 * horizontal) * e.X_frame_part_true);
-    wrongs.push_back(Eigen::Translation3d(0.03 * axis_up.cross(horizontal)) * e.X_frame_part_true);
-    for (const Eigen::Isometry3d& X : wrongs) {
-      const perception::PartPoseScore s = perception::ScorePartPose(e.depth, e.intrinsics, e.X_frame_camera, e.up, pm, config, X);
+    for (const Eigen::Isometry3d& X : WrongPoses(model, e.X_frame_part_true, e.up)) {
+      if (perception::AddSAccepted(perception::AddOrAddSError(model.points, model.symmetric, X, e.X_frame_part_true),
+                                   model.diameter_m)) {
+        continue;
+      }
+      const perception::PartPoseScore s =
+          perception::ScorePartPose(e.depth, e.intrinsics, e.X_frame_camera, e.up, pm, config, X);
       wrong += s.accepted() ? "A" : ".";
+      if (s.accepted() && std::getenv("PART_POSE_REPLAY_VERBOSE")) {
+        std::printf("    wrong pose %zu accepted: fitness %.3f rmse %.2f mm free %.3f (checked %.2f) ADD(S) %.1f mm\n",
+                    wrong.size() - 1, s.fitness, 1000 * s.rmse_m, s.free_space_violation, s.checked_share,
+                    1000 * perception::AddOrAddSError(model.points, model.symmetric, X, e.X_frame_part_true));
+      }
       wrong_accepted += s.accepted();
       ++wrong_total;
     }

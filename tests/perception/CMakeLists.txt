@@ -18,6 +18,7 @@ foreach(name
     hand_eye_calibration_test
     laser_localization_test
     part_pose_estimator_test
+    part_pose_real_render_test
     pose_error_test)
   add_executable(perception_${name} ${name}.cc)
   target_link_libraries(perception_${name} PRIVATE testbed::perception GTest::gtest_main testbed_warnings)
@@ -28,3 +29,8 @@ target_include_directories(perception_hungarian_assignment_test PRIVATE ${PROJEC
 # The synthetic images draw markers and distort with OpenCV's aruco and calib3d (synthetic_camera_images.h).
 target_link_libraries(perception_aruco_marker_pose_test PRIVATE opencv_aruco opencv_calib3d)
 target_link_libraries(perception_hand_eye_calibration_test PRIVATE opencv_calib3d)
+# Real renders of aimm/fetch_part (tests/perception/data): 16-bit depth PNGs with their JSON, the parts' MJCF.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(perception_part_pose_real_render_test PRIVATE opencv_imgcodecs opencv_imgproc
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(perception_part_pose_real_render_test PRIVATE TESTBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

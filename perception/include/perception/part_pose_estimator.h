@@ -113,7 +113,8 @@ struct PartPoseConfig {
   double free_space_weight = 1.0;  // >= 0
   double min_fitness = 0.6;        // [0, 1]: below is kPoorFit
   double max_rmse_m = 0.003;       // > 0: above is kPoorFit
-  double max_free_space_violation = 0.15;  // [0, 1]: of the checked model points; above is kPoorFit
+  // Of the checked model points; above is kPoorFit. Correct poses on the wrist ToF renders stay at or below 0.04.
+  double max_free_space_violation = 0.08;  // [0, 1]
   // The image must be able to check the pose: below this share of the model's points projecting into it (a model
   // fitted to a cluster at the border, mostly beyond it) is kPoorFit.
   double min_in_view_share = 0.8;  // [0, 1]
