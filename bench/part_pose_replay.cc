@@ -1,7 +1,8 @@
 // Replays the part pose estimator (perception/part_pose_estimator.h) on wrist-camera depth images dumped from
 // aimm/fetch_part (paper 002, Sec. 2.2 and 4: the AIMM's ToF camera on the workshop table) and prints, per image,
 // the status, fitness, rmse, free-space share and ADD(S) against 0.1 d, plus the same acceptance test applied to
-// the true pose and to wrong poses (turned, tipped over, shifted 1-3 cm: those beyond 0.1 d of the truth). A tool, not a test: it asserts nothing.
+// the true pose and to wrong poses (turned, tipped over, shifted 1-3 cm: those beyond 0.1 d of the truth). A tool,
+// not a test: it asserts nothing.
 // The model is what the scenario gives the estimator: sim::InstanceGeometry::SampleSurface(0.0025) of the part
 // alone, its body's centre of mass, ModelDiameter of its mesh.
 //   part_pose_replay [--data DIR] [--seed N] [--png OUT_DIR] [--fixture BASE OUT_DIR]...
@@ -240,20 +241,22 @@ int main(int argc, char** argv) {
     // The acceptance test on the true pose and on wrong ones (about the model's centroid, in the frame).
     const perception::PartPoseScore truth =
         perception::ScorePartPose(e.depth, e.intrinsics, e.X_frame_camera, e.up, pm, config, e.X_frame_part_true);
-    // Wrong poses, each scored by the acceptance test: 'A' accepted though beyond 0.1 d of the truth (a false
-    // accept), '.' rejected; perturbations that stay within 0.1 d are not counted.
+    // Wrong poses, each scored by the acceptance test: 'A' accepted though its ADD(S) or its centroid lies beyond
+    // 0.1 d of the truth (a false accept), '.' rejected; perturbations within 0.1 d on both are not counted.
     std::string wrong;
     for (const Eigen::Isometry3d& X : WrongPoses(model, e.X_frame_part_true, e.up)) {
+      const double centroid_error = (X * model.centroid - e.X_frame_part_true * model.centroid).norm();
       if (perception::AddSAccepted(perception::AddOrAddSError(model.points, model.symmetric, X, e.X_frame_part_true),
-                                   model.diameter_m)) {
-        continue;
+                                   model.diameter_m) &&
+          centroid_error <= 0.1 * model.diameter_m) {
+        continue;  // near enough: ADD(S) and the centroid (where the touch aims) within 0.1 d
       }
       const perception::PartPoseScore s =
           perception::ScorePartPose(e.depth, e.intrinsics, e.X_frame_camera, e.up, pm, config, X);
       wrong += s.accepted() ? "A" : ".";
       if (s.accepted() && std::getenv("PART_POSE_REPLAY_VERBOSE")) {
-        std::printf("    wrong pose %zu accepted: fitness %.3f rmse %.2f mm free %.3f (checked %.2f) ADD(S) %.1f mm\n",
-                    wrong.size() - 1, s.fitness, 1000 * s.rmse_m, s.free_space_violation, s.checked_share,
+        std::printf("    wrong pose %zu accepted: fitness %.3f rmse %.2f mm free %.3f (checked %.2f) centroid %.1f mm ADD(S) %.1f mm\n",
+                    wrong.size() - 1, s.fitness, 1000 * s.rmse_m, s.free_space_violation, s.checked_share, 1000 * centroid_error,
                     1000 * perception::AddOrAddSError(model.points, model.symmetric, X, e.X_frame_part_true));
       }
       wrong_accepted += s.accepted();

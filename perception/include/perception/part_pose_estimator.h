@@ -181,8 +181,8 @@ class PreparedPartModel {
                                          const Eigen::Vector3d&, const PreparedPartModel&, const PartPoseConfig&,
                                          uint64_t);
   friend PartPoseScore ScorePartPose(const cv::Mat&, const CameraIntrinsics&, const Eigen::Isometry3d&,
-                                            const Eigen::Vector3d&, const PreparedPartModel&, const PartPoseConfig&,
-                                            const Eigen::Isometry3d&);
+                                     const Eigen::Vector3d&, const PreparedPartModel&, const PartPoseConfig&,
+                                     const Eigen::Isometry3d&);
 };
 
 // depth: CV_32FC1 metres along the optical axis, 0 or NaN invalid (the wrist ToF camera, OpenCV optical frame).
@@ -205,8 +205,8 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
 
 // The acceptance test of EstimatePartPose applied to a given pose: the same lifting, table and candidate clusters,
 // then the fitness, rmse, free-space violation and view shares of X_frame_part against the candidate nearest its
-// centroid, and the same thresholds. For checking that
-// the test tells a right pose from a wrong one (turned, shifted), and for diagnosing a rejected estimate.
+// centroid, and the same thresholds. For checking that the test tells a right pose from a wrong one (turned,
+// shifted), and for diagnosing a rejected estimate.
 struct PartPoseScore {
   // kOk: the pose passes; kPoorFit: it does not (message says why); kNoTable / kNoCluster: nothing to score against.
   PartPoseStatus status = PartPoseStatus::kNoTable;
