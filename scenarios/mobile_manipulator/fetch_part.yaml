@@ -21,8 +21,8 @@ fetch:
   start_site: charging_pose
   placement: {center_m: [-0.25, -0.05], half_extent_m: [0.08, 0.06]}
   views:
-    - {distance_m: 0.55, elevation_deg: 70, azimuth_deg: -90}
-    - {distance_m: 0.55, elevation_deg: 55, azimuth_deg: -60}
+    - {distance_m: 0.65, elevation_deg: 70, azimuth_deg: -90}
+    - {distance_m: 0.65, elevation_deg: 55, azimuth_deg: -60}
   contact_tolerance_mm: 10
 hand_eye:
   camera: wrist_tof
