@@ -177,7 +177,9 @@ TEST_F(MobileManipulatorConfigTest, ShippedFetchPartLoadsWithTableTwosSplitAndOn
   for (int s = 1; s <= c.seeds; ++s) {
     const int p = c.fetch.PartOfSeed(s);
     ++counted[p];
-    if (s <= 6) EXPECT_EQ(p, s - 1) << "the first six seeds are one of each part";
+    if (s <= 6) {
+      EXPECT_EQ(p, s - 1) << "the first six seeds are one of each part";
+    }
   }
   for (int k = 0; k < 6; ++k) {
     EXPECT_EQ(c.fetch.parts[k].runs, runs[k]);
