@@ -6,8 +6,9 @@
 // The model is what the scenario gives the estimator: sim::InstanceGeometry::SampleSurface(0.0025) of the part
 // alone, its body's centre of mass, ModelDiameter of its mesh.
 //   part_pose_replay [--data DIR] [--seed N] [--png OUT_DIR] [--fixture BASE OUT_DIR]...
-// DIR holds <base>.json with <base>_depth.yml.gz (cv::FileStorage `depth`, `depth_exact`) or <base>_depth.png
-// (16-bit, 0.1 mm, tests/perception/data). --png writes colour-mapped depth, |depth - depth_exact| and the
+// DIR holds <base>.json with <base>_depth.png (16-bit, 0.1 mm: what `testbed run aimm/fetch_part.yaml --save-frames K`
+// writes for every estimate into frames/, and the fixtures of tests/perception/data) or <base>_depth.yml.gz
+// (cv::FileStorage `depth`, `depth_exact`). --png writes colour-mapped depth, |depth - depth_exact| and the
 // free-space violations of the estimate and of the true pose; --fixture converts one estimate to the test layout.
 #include <dirent.h>
 
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -88,7 +90,8 @@ perception::PartModel ModelOf(const std::string& source_dir, const std::string& 
   const std::string scene = "/tmp/part_pose_replay_empty_scene.xml";
   std::ofstream(scene) << "<mujoco model=\"empty\"><worldbody/></mujoco>";
   spec.scene_file = scene;
-  spec.static_objects.push_back({part, source_dir + "/" + file});
+  // A relative model_file is under the source tree (the fixtures); a scenario's saved frames name it absolutely.
+  spec.static_objects.push_back({part, (std::filesystem::path(source_dir) / file).string()});
   sim::World world(spec);
   world.Forward();
   const int body = world.BodyId(part);

@@ -380,18 +380,35 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
       res->record.metrics["specular_mean_bias_mm"] = 1000.0 * stats.mean_bias_m;
     }
   }
+  // 3. The pose, in the arm base frame: the camera through the encoders' forward kinematics and the estimated mount.
+  const Impl::PartInstance& part = I.parts[run->part];
+  const Eigen::Isometry3d X_armbase_camera = kin.Forward(run->q) * run->X_flange_camera;
+  const Eigen::Vector3d up_armbase = I.X_base_armbase.linear().transpose() * Eigen::Vector3d::UnitZ();
   if (*run->hook) {
+    auto rows = [](const Eigen::Isometry3d& X) {
+      std::vector<double> v;
+      for (int r = 0; r < 4; ++r) {
+        for (int k = 0; k < 4; ++k) v.push_back(X.matrix()(r, k));
+      }
+      return v;
+    };
+    const std::string arm = config_.robot + "/" + c.hand_eye.arm;
+    const Eigen::Isometry3d X_true = world.BodyPose(world.BodyId(arm + "_ur10")).inverse() * world.BodyPose(part.body);
+    const nlohmann::json input = {
+        {"part", part.instance}, {"symmetric", part.model.symmetric}, {"model_file", f.parts[run->part].model_file},
+        {"intrinsics", {cal.intrinsics.width, cal.intrinsics.height, cal.intrinsics.fx, cal.intrinsics.fy,
+                        cal.intrinsics.cx, cal.intrinsics.cy}},
+        {"X_frame_camera", rows(X_armbase_camera)}, {"up_in_frame", {up_armbase.x(), up_armbase.y(), up_armbase.z()}},
+        {"X_frame_part_true", rows(X_true)}};
     DockingFrameView v;
     v.t = 1000 + run->estimate_attempts;
     v.rgb = &img.rgb;
     v.docking_camera = false;
     v.state = "estimate view " + std::to_string(view);
+    v.depth = &depth;
+    v.estimate_input = &input;
     (*run->hook)(v);
   }
-  // 3. The pose, in the arm base frame: the camera through the encoders' forward kinematics and the estimated mount.
-  const Impl::PartInstance& part = I.parts[run->part];
-  const Eigen::Isometry3d X_armbase_camera = kin.Forward(run->q) * run->X_flange_camera;
-  const Eigen::Vector3d up_armbase = I.X_base_armbase.linear().transpose() * Eigen::Vector3d::UnitZ();
   perception::PartPoseResult est;
   {
     perception::StageTimer::ScopedStage s(run->timer, "part_pose");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -24,10 +25,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Saves every k-th docking camera frame with the detected marker outlined and the law's state.
+// Saves every k-th docking camera frame with the detected marker outlined and the law's state, and every frame of the
+// other cameras (with the estimate's input beside an estimate frame).
 DockingFrameHook FrameWriter(const fs::path& dir, int every) {
   return [dir, every, n = 0](const DockingFrameView& f) mutable {
-    if (n++ % every != 0) return;
+    // Every k-th docking-camera frame; the few frames of the other cameras (calibration views, estimates, touches) all.
+    if (f.docking_camera && n++ % every != 0) return;
     cv::Mat bgr;
     cv::cvtColor(*f.rgb, bgr, cv::COLOR_RGB2BGR);
     if (f.marker_found && f.corners_px.size() == 4) {
@@ -40,6 +43,14 @@ DockingFrameHook FrameWriter(const fs::path& dir, int every) {
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06.2f.png", f.t);
     cv::imwrite((dir / name).string(), bgr);
+    if (f.depth && f.estimate_input) {
+      // The estimate's input in bench/part_pose_replay's layout: depth as 16-bit PNG in 0.1 mm (0 invalid), and json.
+      std::snprintf(name, sizeof name, "estimate_%06.2f", f.t);
+      cv::Mat mm10;
+      f.depth->convertTo(mm10, CV_16UC1, 1e4);
+      cv::imwrite((dir / (std::string(name) + "_depth.png")).string(), mm10);
+      std::ofstream(dir / (std::string(name) + ".json")) << f.estimate_input->dump(1) << "\n";
+    }
   };
 }
 

@@ -46,6 +46,10 @@ struct DockingFrameView {
   std::vector<cv::Point2d> corners_px;
   std::string state;
   bool docking_camera = true;  // false: another camera's frame (wrist, the scene's), no marker expected
+  // fetch_part's estimate frames: the depth the estimator got (CV_32FC1 m) and what it was told (intrinsics, the
+  // camera's pose in the arm base frame, up) with the true part pose: bench/part_pose_replay's input.
+  const cv::Mat* depth = nullptr;
+  const nlohmann::json* estimate_input = nullptr;
 };
 using DockingFrameHook = std::function<void(const DockingFrameView&)>;
 
