@@ -142,7 +142,7 @@ void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f
   Fields k(path, "fetch", f.Node("fetch"),
            {"parts", "start_site", "table_site", "placement", "look_at_base", "views", "camera", "camera_site", "width",
             "height", "contact_tolerance_mm", "undock_distance_m", "undock_speed_mps",
-            "arm_settle_s", "depth_noise", "specular", "pose", "touch"});
+            "arm_settle_s", "depth_noise", "specular", "pose", "touch", "part_area_radius_m"});
   const YAML::Node parts = k.Node("parts");
   if (!parts.IsSequence() || parts.size() == 0) k.Fail("fetch.parts", "expected a non-empty list of parts");
   for (size_t i = 0; i < parts.size(); ++i) {
@@ -213,6 +213,7 @@ void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f
   p->undock_distance_m = k.Positive("undock_distance_m", p->undock_distance_m);
   p->undock_speed_mps = k.Positive("undock_speed_mps", p->undock_speed_mps);
   p->arm_settle_s = k.NonNegative("arm_settle_s", p->arm_settle_s);
+  p->part_area_radius_m = k.Positive("part_area_radius_m", p->part_area_radius_m);
   p->depth_noise.kind = sim::DepthNoiseKind::kTimeOfFlight;
   if (k.Has("depth_noise")) {
     const std::string kind = k.Required<std::string>("depth_noise");

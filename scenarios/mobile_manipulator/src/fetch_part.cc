@@ -412,7 +412,13 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
   perception::PartPoseResult est;
   {
     perception::StageTimer::ScopedStage s(run->timer, "part_pose");
-    est = perception::EstimatePartPose(depth, cal.intrinsics, X_armbase_camera, up_armbase, *part.prepared, f.pose,
+    // Only what lies near the taught part area can be the part (a box in the arm base frame around it): a cluster
+    // elsewhere in the view (the chessboard's stand, the table's far edge) is not a candidate.
+    perception::PartPoseConfig pose = f.pose;
+    const Eigen::Vector3d area = I.X_base_armbase.inverse() * I.look_at_base;
+    pose.roi_min_m = area - Eigen::Vector3d::Constant(f.part_area_radius_m);
+    pose.roi_max_m = area + Eigen::Vector3d::Constant(f.part_area_radius_m);
+    est = perception::EstimatePartPose(depth, cal.intrinsics, X_armbase_camera, up_armbase, *part.prepared, pose,
                                        StreamSeed(run->seed, run->estimate_attempts, kPoseStream));
   }
   for (const auto& [stage, ms] : est.stage_ms) run->timer->Add("part_pose." + stage, ms);

@@ -127,6 +127,9 @@ struct FetchPartConfig {
   // The taught part area, in the docked base frame (the operator's teach-in: where parts lie when docked).
   Eigen::Vector3d look_at_base = Eigen::Vector3d::Zero();
   bool look_at_given = false;  // otherwise the placement rectangle's centre seen from the true docked pose
+  // The estimate considers only points within this of the taught part area (per axis of the arm base frame): the
+  // placement rectangle's half-diagonal plus the largest part, with room for a docking error.
+  double part_area_radius_m = 0.25;
   std::vector<ObservationView> views = {ObservationView{}};
   std::string camera = "wrist_tof";
   std::string camera_site = "wrist_tof_optical";
