@@ -220,7 +220,6 @@ void MobileManipulatorRunner::Impl::PlaceParts(int active, const Eigen::Isometry
 }
 
 std::string MobileManipulatorRunner::SkillNavigate(FetchRun* run, MobileManipulatorSeedResult* res) {
-  auto& I = *impl_;
   if (!run->nav.amcl) {
     std::mt19937_64 rng(StreamSeed(run->seed, 0, kPredockStream));
     run->nav = StartLocalisation(run->seed, &rng);
@@ -229,7 +228,6 @@ std::string MobileManipulatorRunner::SkillNavigate(FetchRun* run, MobileManipula
   const std::string outcome = res->report.value("nav_outcome", std::string());
   if (res->nav_success) return "succeeded";
   if (outcome == "blocked" || outcome.rfind("no path", 0) == 0) return "blocked";
-  (void)I;
   return "timeout";
 }
 
