@@ -25,6 +25,7 @@ target_link_libraries(testbed_perception_messages INTERFACE Eigen3::Eigen opencv
 
 add_library(testbed_perception
   src/depth_lifting.cc
+  src/depth_obstacle_points.cc
   src/robust_keypoint_registration.cc
   src/keypoint_pose_estimator.cc
   src/stage_timer.cc

@@ -261,12 +261,52 @@ std::vector<Eigen::Vector2d> FilterMappedObstacles(const common::OccupancyGrid& 
   return unmapped;
 }
 
-void MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world) {
+int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world) {
+  int added = 0;
   for (const Eigen::Vector2d& q : points_world) {
     if (!q.allFinite()) continue;
     const int x = grid.CellX(q.x()), y = grid.CellY(q.y());
-    if (grid.Contains(x, y)) grid.At(x, y) = common::OccupancyGrid::kOccupied;
+    if (!grid.Contains(x, y) || grid.At(x, y) == common::OccupancyGrid::kOccupied) continue;
+    grid.At(x, y) = common::OccupancyGrid::kOccupied;
+    ++added;
   }
+  return added;
+}
+
+std::optional<double> FirstBlockedOnPath(const CostMap& costmap, const std::vector<Eigen::Vector2d>& path,
+                                         const Eigen::Vector2d& from_world, double skip_m) {
+  if (path.empty()) throw std::invalid_argument("FirstBlockedOnPath: empty path");
+  // The closest point of the path to from_world: segment index and the point on it.
+  size_t seg = 0;
+  Eigen::Vector2d closest = path.front();
+  double best = (path.front() - from_world).norm();
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i], ab = path[i + 1] - a;
+    const double t = ab.squaredNorm() > 1e-12 ? std::clamp((from_world - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d q = a + t * ab;
+    if ((q - from_world).norm() < best) {
+      best = (q - from_world).norm();
+      seg = i;
+      closest = q;
+    }
+  }
+  const double step = 0.5 * costmap.resolution;
+  double s = 0.0;
+  Eigen::Vector2d a = closest;
+  for (size_t i = seg + 1; i <= path.size(); ++i) {
+    const Eigen::Vector2d b = i < path.size() ? path[i] : path.back();
+    const double len = (b - a).norm();
+    for (double d = 0.0; d <= len; d += step) {
+      if (s + d >= skip_m) {
+        const Eigen::Vector2d q = a + (len > 1e-12 ? d / len : 0.0) * (b - a);
+        if (costmap.IsBlocked(costmap.CellX(q.x()), costmap.CellY(q.y()))) return s + d;
+      }
+    }
+    s += len;
+    a = b;
+    if (i == path.size()) break;
+  }
+  return std::nullopt;
 }
 
 }  // namespace control

@@ -6,6 +6,7 @@ testbed_add_scenario_system(NAME mobile_manipulator KIND mobile_manipulator FACT
     src/config.cc
     src/scoring.cc
     src/runner.cc
+    src/unmapped_obstacles.cc
     src/report_page.cc
     src/system.cc
     src/hand_eye_task.cc

@@ -31,6 +31,25 @@ navigation:
   predock_min_angle_deg: -30
   predock_max_angle_deg: 0
   timeout_s: 120
+  # Obstacles absent from the recorded map, placed on each seed's first planned route: only the torso D435 sees all
+  # of them (the empty pallet lies below the lasers' plane, the trolley shows them only its legs).
+  obstacles:
+    models: [carton_stack, pallet_empty, tool_trolley]
+    per_seed: 2
+    min_from_start_m: 2.0
+    min_from_goal_m: 2.5
+    max_lateral_offset_m: 0.3
+    min_separation_m: 3.0
+  obstacle_camera:
+    camera: torso_d435
+    width: 320
+    height: 240
+    rate_hz: 5
+    depth_noise: active_stereo
+    max_range_m: 4.0
+    min_height_m: 0.06
+    min_points_per_cell: 3
+    max_replans: 12
 docking:
   marker_id: 7
   controller:
@@ -51,3 +70,5 @@ criteria:
   - {metric: dock_position_error_max_m, op: "<=", threshold: 0.02,
      reference: "ours: the success tolerance (the paper gives no docking accuracy)"}
   - {metric: nav_collision_frames, op: "<=", threshold: 0, reference: "ours: navigation never touches the scene"}
+  - {metric: unmapped_obstacle_clearance_min_m, op: ">=", threshold: 0.10,
+     reference: "ours: the base keeps 10 cm from the obstacles only the torso camera sees (paper 002 avoids obstacles absent from the map)"}

@@ -212,6 +212,45 @@ TEST(PathFollower, FilterMappedObstaclesKeepsOnlyNewPoints) {
   EXPECT_NEAR((BaseToWorld(pose, kept[0]) - Eigen::Vector2d(1.5, 0.5)).norm(), 0.0, 1e-12);
 }
 
+TEST(PathFollower, MarkObstaclesCountsOnlyNewCells) {
+  common::OccupancyGrid grid;
+  grid.width = grid.height = 10;
+  grid.resolution = 0.1;
+  grid.cells.assign(100, common::OccupancyGrid::kFree);
+  grid.At(2, 2) = common::OccupancyGrid::kOccupied;
+  // (0.25, 0.25) is the occupied cell, two points share cell (5, 5), one is off the grid.
+  EXPECT_EQ(MarkObstacles(grid, {{0.25, 0.25}, {0.51, 0.52}, {0.55, 0.58}, {3.0, 0.5}}), 1);
+  EXPECT_EQ(grid.At(5, 5), common::OccupancyGrid::kOccupied);
+  EXPECT_EQ(MarkObstacles(grid, {{0.51, 0.52}}), 0);
+}
+
+TEST(PathFollower, FirstBlockedOnPathFindsAMarkedObstacleAheadOnly) {
+  // 10 x 4 m free room; the path along y = 2 from x = 1 to 9.
+  common::OccupancyGrid grid;
+  grid.width = 200;
+  grid.height = 80;
+  grid.resolution = 0.05;
+  grid.cells.assign(200 * 80, common::OccupancyGrid::kFree);
+  InflationConfig inflation;
+  inflation.inscribed_radius_m = 0.5;
+  inflation.inflation_radius_m = 1.0;
+  const std::vector<Eigen::Vector2d> path = {{1.0, 2.0}, {5.0, 2.0}, {9.0, 2.0}};
+  EXPECT_FALSE(FirstBlockedOnPath(InflateObstacles(grid, inflation), path, {1.0, 2.0}, 0.0).has_value());
+  // An obstacle cell at x = 6: the path enters its inscribed zone 0.5 m before it, 4.5 m from the start.
+  MarkObstacles(grid, {{6.02, 2.02}});
+  const CostMap costmap = InflateObstacles(grid, inflation);
+  const auto blocked = FirstBlockedOnPath(costmap, path, {1.0, 2.0}, 0.0);
+  ASSERT_TRUE(blocked.has_value());
+  EXPECT_NEAR(*blocked, 4.5, 0.1);
+  // Measured from the closest path point to the robot (off the path by 0.3 m at x = 3).
+  EXPECT_NEAR(*FirstBlockedOnPath(costmap, path, {3.0, 2.3}, 0.0), 2.5, 0.1);
+  // Past the obstacle the rest is clear; standing in its zone with skip_m covering it, too.
+  EXPECT_FALSE(FirstBlockedOnPath(costmap, path, {7.0, 2.0}, 0.0).has_value());
+  EXPECT_FALSE(FirstBlockedOnPath(costmap, path, {5.8, 2.0}, 0.8).has_value());
+  EXPECT_TRUE(FirstBlockedOnPath(costmap, path, {5.8, 2.0}, 0.0).has_value());
+  EXPECT_THROW(FirstBlockedOnPath(costmap, {}, {0.0, 0.0}, 0.0), std::invalid_argument);
+}
+
 TEST(PathFollower, IdleWithoutPathAndRejectsBadInput) {
   PathFollower f;
   EXPECT_EQ(f.Update({0, 0, 0}, {}, kDt).status, Status::kIdle);

@@ -1,6 +1,7 @@
 # One executable per component; the "perception." prefix lets `ctest -R perception` select them.
 foreach(name
     depth_lifting_test
+    depth_obstacle_points_test
     robust_keypoint_registration_test
     keypoint_pose_estimator_test
     constant_velocity_tracker_test

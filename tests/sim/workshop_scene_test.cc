@@ -474,4 +474,66 @@ TEST(WorkshopParts, FollowTheModelContract) {
   EXPECT_GE(m->mat_reflectance[steel], 0.5);
 }
 
+// The unmapped obstacles of aimm/nav_dock (models/obstacles/): the model contract (collision 2/2 with the robot's
+// chassis, above z = 0.003, masses, materials prefixed), and what each shows the S300s' scan plane (z = 0.20 m, from
+// models/robots/aimm.xml): the pallet nothing, the trolley its legs only, the carton stack its full width.
+TEST(WorkshopObstacles, FollowTheModelContractAndMeetTheLaserPlaneAsDocumented) {
+  const std::vector<std::string> names = {"carton_stack", "pallet_empty", "tool_trolley"};
+  sim::SceneSpec spec;
+  spec.scene_file = SourcePath("scenes/workshop.xml");
+  for (const auto& n : names) spec.static_objects.push_back({n, SourcePath("models/obstacles/" + n + ".xml")});
+  sim::World w(spec);
+  const mjModel* m = w.model();
+  // In the open west aisle, apart.
+  for (size_t i = 0; i < names.size(); ++i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(-7.0, -3.0 + 3.0 * static_cast<double>(i), 0.0);
+    w.SetStaticPose(names[i], X);
+  }
+  w.Forward();
+  for (size_t i = 0; i < names.size(); ++i) {
+    SCOPED_TRACE(names[i]);
+    const int body = mj_name2id(m, mjOBJ_BODY, names[i].c_str());
+    ASSERT_GE(body, 0);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != body) continue;
+      if (m->geom_contype[g] != 0) {
+        EXPECT_EQ(m->geom_contype[g], 2);
+        EXPECT_EQ(m->geom_conaffinity[g], 2);
+      }
+      const std::string mat = m->names + m->name_matadr[m->geom_matid[g]];
+      EXPECT_EQ(mat.rfind(names[i] + "_", 0), 0u) << mat;
+      Eigen::Vector3d glo, ghi;
+      GeomBounds(m, w.data(), g, &glo, &ghi);
+      EXPECT_GE(glo.z(), 0.003 - 1e-9);
+      lo = lo.cwiseMin(glo);
+      hi = hi.cwiseMax(ghi);
+    }
+    const double mass = m->body_mass[body];
+    EXPECT_GT(mass, 5.0);
+    // A horizontal ray across the obstacle at the laser plane, and one at 0.6 m (what the D435 sees of it).
+    auto hits = [&](double z, double y) {
+      const mjtNum from[3] = {lo.x() - 1.0, y, z}, dir[3] = {1.0, 0.0, 0.0};
+      int geom = -1;
+      const mjtNum d = mj_ray(m, w.data(), from, dir, nullptr, 1, -1, &geom);
+      return d >= 0 && geom >= 0 && m->geom_bodyid[geom] == body;
+    };
+    const double cy = 0.5 * (lo.y() + hi.y());
+    const double leg_y = hi.y() - 0.03;  // the trolley's legs stand 3 cm inside its tray's edge
+    if (names[i] == "pallet_empty") {
+      EXPECT_LT(hi.z(), 0.20);
+      EXPECT_FALSE(hits(0.20, cy));
+    } else if (names[i] == "tool_trolley") {
+      EXPECT_FALSE(hits(0.20, cy));  // between the legs
+      EXPECT_TRUE(hits(0.20, leg_y));
+      EXPECT_TRUE(hits(0.87, cy));  // the top tray
+    } else {
+      EXPECT_TRUE(hits(0.20, cy));
+      EXPECT_TRUE(hits(0.60, cy));
+    }
+    std::printf("%s: %.2f x %.2f x %.2f m, %.1f kg\n", names[i].c_str(), hi.x() - lo.x(), hi.y() - lo.y(), hi.z(), mass);
+  }
+}
+
 }  // namespace

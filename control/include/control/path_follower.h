@@ -18,6 +18,7 @@
 
 #include "common/occupancy_grid.h"
 #include "common/planar_pose.h"
+#include "control/occupancy_grid_io.h"
 
 namespace control {
 
@@ -105,8 +106,18 @@ std::vector<Eigen::Vector2d> FilterMappedObstacles(const common::OccupancyGrid& 
                                                    double match_radius_m = 0.15);
 
 // Marks the cells containing the given world points occupied (points off the grid are skipped): the obstacle the
-// follower reported, entered into a copy of the map before re-inflating and replanning.
-void MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world);
+// follower reported, entered into a copy of the map before re-inflating and replanning. Returns how many cells were
+// not occupied before (0: nothing new, no need to inflate again).
+int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world);
+
+// Whether the rest of `path` (world waypoints) is still passable on `costmap`: sampled at the costmap's resolution
+// from the path point closest to `from_world`, skipping the first skip_m of it (where the robot already stands: an
+// obstacle marked beside the base puts its own cell in the inscribed zone, and replanning cannot help there). Returns
+// the arc length (from that closest point) of the first sample on an inscribed or lethal cell or off the map, or
+// nothing when the path is clear. What a global planner's "replan when the path is blocked" checks after new
+// obstacles were marked. Throws std::invalid_argument on an empty path.
+std::optional<double> FirstBlockedOnPath(const CostMap& costmap, const std::vector<Eigen::Vector2d>& path,
+                                         const Eigen::Vector2d& from_world, double skip_m);
 
 // Body-frame point -> world for a base at `pose_world`, and back.
 Eigen::Vector2d BaseToWorld(const common::PlanarPose& pose_world, const Eigen::Vector2d& p_base);

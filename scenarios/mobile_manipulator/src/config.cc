@@ -55,10 +55,91 @@ void ReadController(Fields k, control::MarkerDockingConfig* d) {
   d->min_range_share = k.NonNegative("min_range_share", d->min_range_share);
 }
 
-void ReadNavigation(const std::string& path, Fields& f, NavigationConfig* n) {
+void ReadObstacles(const std::string& path, const std::string& models_dir, Fields& n, NavigationConfig* nav) {
+  if (n.Has("obstacles")) {
+    auto& o = nav->obstacles;
+    Fields k(path, "navigation.obstacles", n.Node("obstacles"),
+             {"models", "per_seed", "min_from_start_m", "min_from_goal_m", "max_lateral_offset_m", "min_separation_m"});
+    const YAML::Node models = k.Node("models");
+    if (!models.IsSequence() || models.size() == 0) k.Fail("navigation.obstacles.models", "expected a non-empty list of model names");
+    for (size_t i = 0; i < models.size(); ++i) {
+      const std::string at = "navigation.obstacles.models[" + std::to_string(i) + "]";
+      UnmappedObstaclesConfig::Model m;
+      try {
+        m.model = models[i].as<std::string>();
+      } catch (const YAML::Exception&) {
+        k.Fail(at, "expected a model name");
+      }
+      m.model_file = (fs::path(models_dir) / "obstacles" / (m.model + ".xml")).string();
+      if (!fs::is_regular_file(m.model_file)) k.Fail(at, "unknown obstacle '" + m.model + "' (no " + m.model_file + ")");
+      for (const auto& other : o.models) {
+        if (other.model == m.model) k.Fail(at, "'" + m.model + "' listed twice (each model is one instance)");
+      }
+      o.models.push_back(m);
+    }
+    k.Optional("per_seed", &o.per_seed);
+    if (o.per_seed < 0 || o.per_seed > static_cast<int>(o.models.size())) {
+      k.Fail("navigation.obstacles.per_seed", "must be within 0..the number of models (" + std::to_string(o.models.size()) + ")");
+    }
+    o.min_from_start_m = k.NonNegative("min_from_start_m", o.min_from_start_m);
+    o.min_from_goal_m = k.NonNegative("min_from_goal_m", o.min_from_goal_m);
+    o.max_lateral_offset_m = k.NonNegative("max_lateral_offset_m", o.max_lateral_offset_m);
+    o.min_separation_m = k.NonNegative("min_separation_m", o.min_separation_m);
+  }
+  auto& cam = nav->obstacle_camera;
+  cam.noise.kind = sim::DepthNoiseKind::kActiveStereo;
+  if (n.Has("obstacle_camera")) {
+    cam.enabled = true;
+    Fields k(path, "navigation.obstacle_camera", n.Node("obstacle_camera"),
+             {"camera", "width", "height", "rate_hz", "depth_noise", "stride_px", "max_range_m", "min_height_m",
+              "max_height_m", "min_points_per_cell", "footprint_margin_m", "map_match_radius_m", "mark_every_frame",
+              "replan_skip_m", "max_replans"});
+    k.Optional("camera", &cam.camera);
+    k.Optional("width", &cam.width);
+    k.Optional("height", &cam.height);
+    if (cam.width < 16 || cam.height < 16 || cam.width > 1280 || cam.height > 1024) {
+      k.Fail("navigation.obstacle_camera.width/height", "must be within 16..1280 x 16..1024 pixels");
+    }
+    cam.rate_hz = k.Positive("rate_hz", cam.rate_hz);
+    if (k.Has("depth_noise")) {
+      std::string kind;
+      k.Optional("depth_noise", &kind);
+      try {
+        cam.noise.kind = sim::ParseDepthNoiseKind(kind);
+      } catch (const std::invalid_argument& e) {
+        k.Fail("navigation.obstacle_camera.depth_noise", e.what());
+      }
+    }
+    auto& d = cam.detection;
+    k.Optional("stride_px", &d.stride_px);
+    d.max_range_m = k.Positive("max_range_m", d.max_range_m);
+    k.Optional("min_height_m", &d.min_height_m);
+    d.max_height_m = k.Positive("max_height_m", d.max_height_m);
+    k.Optional("min_points_per_cell", &d.min_points_per_cell);
+    cam.footprint_margin_m = k.NonNegative("footprint_margin_m", cam.footprint_margin_m);
+    cam.map_match_radius_m = k.Positive("map_match_radius_m", cam.map_match_radius_m);
+    k.Optional("mark_every_frame", &cam.mark_every_frame);
+    cam.replan_skip_m = k.NonNegative("replan_skip_m", cam.replan_skip_m);
+    k.Optional("max_replans", &cam.max_replans);
+    if (cam.max_replans < 0) k.Fail("navigation.obstacle_camera.max_replans", "must be >= 0");
+    try {
+      d.Validate();
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      const auto dot = what.find('.'), colon = what.find(':');
+      const std::string field = (dot != std::string::npos && colon != std::string::npos) ? what.substr(dot + 1, colon - dot - 1) : "";
+      k.Fail("navigation.obstacle_camera" + (field.empty() ? std::string() : "." + field), what);
+    }
+  }
+  if (nav->obstacles.per_seed > 0 && !cam.enabled) {
+    n.Fail("navigation.obstacle_camera", "required when navigation.obstacles.per_seed > 0 (nothing else sees them)");
+  }
+}
+
+void ReadNavigation(const std::string& path, const std::string& models_dir, Fields& f, NavigationConfig* n) {
   if (!f.Has("navigation")) return;
   Fields k(path, "navigation", f.Node("navigation"),
-           {"map_resolution_m", "survey_start", "survey_spacing_m", "inscribed_radius_m", "inflation_radius_m",
+           {"obstacles", "obstacle_camera", "map_resolution_m", "survey_start", "survey_spacing_m", "inscribed_radius_m", "inflation_radius_m",
             "cruise_speed_mps", "particles", "laser_range_sigma_m", "laser_rate_hz", "control_rate_hz",
             "start_clearance_m", "start_min_distance_m", "initial_error_m", "initial_error_deg", "predock_distance_m",
             "predock_min_angle_deg", "predock_max_angle_deg", "timeout_s"});
@@ -97,6 +178,7 @@ void ReadNavigation(const std::string& path, Fields& f, NavigationConfig* n) {
     k.Fail("navigation.predock_min_angle_deg", "must be <= predock_max_angle_deg");
   }
   n->timeout_s = k.Positive("timeout_s", n->timeout_s);
+  ReadObstacles(path, models_dir, k, n);
 }
 
 void ReadHandEye(const std::string& path, Fields& f, HandEyeTaskConfig* h) {
@@ -435,7 +517,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
       f.Optional("ci_seeds", &c.ci_seeds);
       if (c.ci_seeds < 1 || c.ci_seeds > c.seeds) f.Fail("ci_seeds", "must be within 1..the total runs");
       ReadHandEye(path, f, &c.hand_eye);
-      ReadNavigation(path, f, &c.navigation);
+      ReadNavigation(path, c.models_dir, f, &c.navigation);
       if (!f.Has("behaviour")) f.Fail("behaviour", "required for task fetch_part (the state machine over the skills)");
       c.fetch.behaviour = LoadBehaviour(f.Node("behaviour"), path, "behaviour", control::AimmSkillCatalogue());
       // The grasp works from the calibration the calibrate skill estimated: an estimate needs one before it.
@@ -463,7 +545,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
       if (hand_eye_task) {
         ReadHandEye(path, f, &c.hand_eye);
       } else {
-        ReadNavigation(path, f, &c.navigation);
+        ReadNavigation(path, c.models_dir, f, &c.navigation);
       }
     }
   }

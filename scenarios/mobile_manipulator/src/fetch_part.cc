@@ -227,7 +227,7 @@ std::string MobileManipulatorRunner::SkillNavigate(FetchRun* run, MobileManipula
   if (auto bad = DriveTo(run->predock_goal, &run->nav, res, run->timer)) throw SkillAbort(*bad);
   const std::string outcome = res->report.value("nav_outcome", std::string());
   if (res->nav_success) return "succeeded";
-  if (outcome == "blocked" || outcome.rfind("no path", 0) == 0) return "blocked";
+  if (outcome.rfind("blocked", 0) == 0 || outcome.rfind("no path", 0) == 0) return "blocked";
   return "timeout";
 }
 
@@ -593,6 +593,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunFetchPart(int seed, cons
   res.start = I.start_pose;
   if (auto bad = I.Place(I.start_pose)) return finish(*bad);
   I.PlaceParts(run.part, X_table_part);
+  PlaceUnmappedObstacles(seed, I.start_pose, run.predock_goal, &res);  // navigation.obstacles: on the way there
 
   // 3. The behaviour: each skill's outcome picks the next state (retries, re-docking, another viewpoint, abort).
   try {

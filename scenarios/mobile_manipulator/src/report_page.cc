@@ -146,6 +146,21 @@ std::string NavigationMapSvg(const nlohmann::json& j) {
     o << "\"/><polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\" points=\"";
     for (const auto& p : s["nav_path"]) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
     o << "\"><title>seed " << s.value("seed", 0) << "</title></polyline>";
+    // Unmapped obstacles (brown), the routes replanned around them (dotted purple), what the robot marked (purple).
+    for (const auto& ob : s.value("obstacles", nlohmann::json::array())) {
+      o << "<polygon fill=\"#8d6e63\" fill-opacity=\"0.8\" stroke=\"#4e342e\" stroke-width=\"0.8\" points=\"";
+      for (const auto& p : ob["corners"]) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
+      o << "\"><title>seed " << s.value("seed", 0) << ": " << EscapeXml(ob.value("model", std::string()))
+        << " (unmapped)</title></polygon>";
+    }
+    for (const auto& path : s.value("replanned_paths", nlohmann::json::array())) {
+      o << "<polyline fill=\"none\" stroke=\"#7b1fa2\" stroke-dasharray=\"1 2\" stroke-width=\"1\" points=\"";
+      for (const auto& p : path) o << Px(X(p[0])) << "," << Px(Y(p[1])) << " ";
+      o << "\"/>";
+    }
+    for (const auto& p : s.value("marked_obstacle_points", nlohmann::json::array())) {
+      o << "<circle cx=\"" << Px(X(p[0])) << "\" cy=\"" << Px(Y(p[1])) << "\" r=\"1.2\" fill=\"#7b1fa2\"/>";
+    }
     const auto& st = s["nav_start"];
     o << "<circle cx=\"" << Px(X(st[0])) << "\" cy=\"" << Px(Y(st[1])) << "\" r=\"4\" fill=\"" << colour
       << "\"><title>start of seed " << s.value("seed", 0) << "</title></circle>";
@@ -259,10 +274,14 @@ std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
   } else if (navigation) {
     o << "<section><h2>Navigation</h2><p>The recorded map (a laser survey of the workshop; black occupied, grey unknown) "
          "with each run's planned path (dashed), driven path (blue: navigated and docked, red: failed), start (circle) "
-         "and pre-docking goal (orange). The map files are in map/ (map_server format).</p>"
+         "and pre-docking goal (orange); the unmapped obstacles placed per seed (brown); what the torso camera saw that "
+         "the planning map does not hold and the robot marked on its own map (purple dots: the obstacles, and table tops "
+         "and rack decks that lie between the survey's scan heights); the routes it replanned when those blocked its way "
+         "(dotted purple). The map files are in map/ (map_server format).</p>"
       << NavigationMapSvg(j) << "</section>";
     o << "<section><h2>Runs</h2><div class=\"scroll\"><table><tr><th>seed</th><th>navigation</th><th>time (s)</th>"
-         "<th>path (m)</th><th>AMCL error mean / max (m)</th><th>docking</th><th>docked</th><th>position error (mm)</th>"
+         "<th>path (m)</th><th>AMCL error mean / max (m)</th><th>obstacles / replans</th><th>obstacle clearance (m)</th>"
+         "<th>docking</th><th>docked</th><th>position error (mm)</th>"
          "<th>yaw error (deg)</th></tr>";
     for (const auto& s : j.at("seeds")) {
       const bool completed = s.value("completed", false);
@@ -271,7 +290,10 @@ std::string MobileManipulatorReportHtml(const nlohmann::json& j) {
         << EscapeXml(completed ? s.value("nav_outcome", std::string()) : "aborted: " + s.value("failure_reason", std::string()))
         << "</td><td class=\"num\">" << Fixed(Num(s, "nav_time_s"), 1) << "</td><td class=\"num\">"
         << Fixed(Num(s, "nav_path_length_m"), 1) << "</td><td class=\"num\">" << Fixed(Num(s, "localisation_error_mean_m"), 3)
-        << " / " << Fixed(Num(s, "localisation_error_max_m"), 3) << "</td><td>" << EscapeXml(s.value("outcome", std::string()))
+        << " / " << Fixed(Num(s, "localisation_error_max_m"), 3) << "</td><td class=\"num\">"
+        << s.value("obstacles", nlohmann::json::array()).size() << " / " << Fixed(Num(s, "nav_replans"), 0)
+        << "</td><td class=\"num\">" << Fixed(Num(s, "unmapped_obstacle_clearance_m"), 3) << "</td><td>"
+        << EscapeXml(s.value("outcome", std::string()))
         << "</td>" << report_html::YesNoCell(completed ? std::optional<bool>(s.value("success", false)) : std::nullopt)
         << "<td class=\"num\">" << Fixed(Num(s, "position_error_mm"), 1) << "</td><td class=\"num\">"
         << Fixed(Num(s, "yaw_error_deg"), 2) << "</td></tr>";

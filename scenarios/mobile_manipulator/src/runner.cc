@@ -44,6 +44,7 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   robot.model_file = (fs::path(c.models_dir) / "robots" / (c.robot_model + ".xml")).string();
   spec.articulated.push_back(robot);
   for (const auto& part : c.fetch.parts) spec.static_objects.push_back({part.model, part.model_file});
+  for (const auto& m : c.navigation.obstacles.models) spec.static_objects.push_back({"obstacle_" + m.model, m.model_file});
   I.world = std::make_unique<sim::World>(spec);
   sim::World& world = *I.world;
   world.FreeJointOf(c.robot);
@@ -112,7 +113,7 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   }
   if (c.task == MobileManipulatorScenarioConfig::Task::kNavDock ||
       c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) {
-    PrepareNavigation();
+    PrepareNavigation(gl);
   }
   if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration ||
       c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) {
@@ -127,11 +128,73 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   if (c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) PrepareFetch(gl);
 }
 
-void MobileManipulatorRunner::PrepareNavigation() {
+void MobileManipulatorRunner::PrepareNavigation(sim::GlContext& gl) {
   const auto& c = config_;
   const auto& n = c.navigation;
   auto& I = *impl_;
   sim::World& world = *I.world;
+  // Unmapped obstacles: parked while the map is recorded, so they are not in it.
+  for (const auto& m : n.obstacles.models) {
+    Impl::ObstacleInstance o;
+    o.model = m.model;
+    o.instance = "obstacle_" + m.model;
+    try {
+      const sim::InstanceGeometry geometry(world, o.instance);
+      o.footprint = Eigen::AlignedBox2d(geometry.bounds().min().head<2>(), geometry.bounds().max().head<2>());
+    } catch (const sim::SceneError& e) {
+      throw ScenarioError(c.file, "navigation.obstacles.models", e.what());
+    }
+    I.obstacle_instances.push_back(o);
+  }
+  ParkObstacles();
+  // The base's footprint from its geoms at rest (it stands docked after the constructor's check): the clearance to
+  // unmapped obstacles is scored against it, and the torso camera ignores points inside it.
+  try {
+    const sim::InstanceGeometry robot_geometry(world, c.robot);
+    const Eigen::Isometry3d X_base_body = world.SitePose(I.base_site).inverse() * world.BodyPose(world.BodyId(c.robot));
+    for (const auto& q : robot_geometry.Primitives()) {
+      Eigen::Vector3d half = q.half_size;
+      if (q.type != common::PrimitiveType::kBox) {
+        const double hz = q.half_length_m + (q.type == common::PrimitiveType::kCapsule ? q.radius_m : 0.0);
+        half = q.type == common::PrimitiveType::kSphere ? Eigen::Vector3d::Constant(q.radius_m)
+                                                        : Eigen::Vector3d(q.radius_m, q.radius_m, hz);
+      }
+      Eigen::AlignedBox3d box;
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d corner((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                     (i & 4) ? half.z() : -half.z());
+        box.extend(X_base_body * q.pose * corner);
+      }
+      // The base: what reaches below 0.6 m (chassis, wheels, bumpers, lasers, the column). The arms in their rest pose
+      // reach out sideways above it (to |y| 0.94 m at 0.9-1.4 m); the model makes them visual only (contype 0).
+      if (box.min().z() > 0.6) continue;
+      I.robot_footprint.extend(box.min().head<2>());
+      I.robot_footprint.extend(box.max().head<2>());
+    }
+  } catch (const sim::SceneError& e) {
+    throw ScenarioError(c.file, "robot", std::string("footprint: ") + e.what());
+  }
+  spdlog::debug("robot footprint in the base frame: x {:.3f}..{:.3f}, y {:.3f}..{:.3f}", I.robot_footprint.min().x(),
+                I.robot_footprint.max().x(), I.robot_footprint.min().y(), I.robot_footprint.max().y());
+  if (n.obstacle_camera.enabled) {
+    const auto& oc = n.obstacle_camera;
+    const std::string name = c.robot + "/" + oc.camera;
+    I.obstacle_camera = world.FindCamera(name);
+    if (I.obstacle_camera < 0) throw ScenarioError(c.file, "navigation.obstacle_camera.camera", "no camera '" + name + "' in the robot model");
+    if (oc.width > world.offscreen_width() || oc.height > world.offscreen_height()) {
+      throw ScenarioError(c.file, "navigation.obstacle_camera.width/height", "exceeds the scene's offscreen buffer");
+    }
+    const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.obstacle_camera, oc.width, oc.height);
+    I.obstacle_intrinsics = cal.intrinsics;
+    const Eigen::Isometry3d X_world_base = world.SitePose(I.base_site);
+    I.X_base_obstacle_camera = X_world_base.inverse() * cal.X_world_camera;  // the drawings: the model at rest
+    I.obstacle_detection = oc.detection;
+    I.obstacle_detection.base_height_above_floor_m = X_world_base.translation().z();  // the workshop floor is z = 0
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(oc.footprint_margin_m);
+    I.obstacle_detection.footprint_center_m = I.robot_footprint.center();
+    I.obstacle_detection.footprint_half_extents_m = 0.5 * I.robot_footprint.sizes() + margin;
+    I.obstacle_renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), oc.width, oc.height);
+  }
   // The recorded map: a laser survey without the robot (the mapping run's robot is not in its own map).
   try {
     sim::MapSurveyConfig laser_survey = n.survey;
@@ -194,6 +257,7 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
     return res;
   };
 
+  ParkObstacles();  // the last seed's obstacles leave with it
   if (c.task == MobileManipulatorScenarioConfig::Task::kFetchPart) return RunFetchPart(seed, hook);
   if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
     // Docked at the workstation, the wrist camera is calibrated on the chessboard (paper 002, Eq. 2-5).
@@ -449,6 +513,7 @@ std::optional<std::string> MobileManipulatorRunner::Navigate(int seed, MobileMan
   res->predock_goal = I.FacingMarker(angle, n.predock_distance_m);
   if (auto bad = I.Place(res->start)) return bad;
   if (I.Collisions() > 0) return "the start pose collides with the scene";
+  PlaceUnmappedObstacles(seed, res->start, res->predock_goal, res);
   NavigationState nav = StartLocalisation(seed, &rng);
   return DriveTo(res->predock_goal, &nav, res, timer);
 }
@@ -487,10 +552,16 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
 
   control::DijkstraPlanner planner(n.planner);
   control::PathFollower follower(n.follower);
+  // The navigation's own map: what it marked earlier this run stays marked.
+  if (!nav->memory) {
+    nav->memory = I.planning_map;
+    nav->costmap = I.costmap;
+  }
+  const auto& oc = n.obstacle_camera;
   {
     const PlanarPose est = amcl.Estimate().pose;
     const control::PlanResult plan =
-        planner.Plan(I.costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(goal.x, goal.y));
+        planner.Plan(nav->costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(goal.x, goal.y));
     if (!plan.ok()) {
       res->report["nav_outcome"] = "no path: " + control::StatusName(plan.status);
       return std::nullopt;
@@ -507,7 +578,10 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
   const double t0 = world.time();
   PlanarPose last_odom = odometry.pose();
   double closest = std::numeric_limits<double>::infinity();
+  double clearance = std::numeric_limits<double>::infinity();  // to the unmapped obstacles (ground truth)
   int collisions = 0;
+  const int camera_every = oc.enabled ? std::max(1, static_cast<int>(std::lround(n.control_rate_hz / oc.rate_hz))) : 0;
+  std::vector<Eigen::Vector2d> unmapped_world;  // the last torso frame's unmapped obstacle points
   for (int k = 0;; ++k) {
     const double t = world.time() - t0;
     if (t > n.timeout_s) {
@@ -541,10 +615,53 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
       if (I.costmap.Contains(ix, iy)) closest = std::min(closest, static_cast<double>(I.costmap.DistanceAt(ix, iy)));
     }
     if (I.Collisions() > 0) ++collisions;
+    clearance = std::min(clearance, UnmappedObstacleClearance());
+    // Replans from here on the navigation's map; false (with the outcome set) when no route is left or too many.
+    auto replan = [&]() {
+      if (nav->replans >= oc.max_replans) {
+        res->report["nav_outcome"] = "blocked";
+        return false;
+      }
+      perception::StageTimer::ScopedStage s(timer, "replanning");
+      ++nav->replans;
+      const control::PlanResult plan =
+          planner.Plan(nav->costmap, Eigen::Vector2d(est.x, est.y), Eigen::Vector2d(goal.x, goal.y));
+      if (!plan.ok()) {
+        res->report["nav_outcome"] = "blocked, no path: " + control::StatusName(plan.status);
+        return false;
+      }
+      spdlog::debug("t {:.1f}: replan {} ({:.1f} m)", t, nav->replans, plan.length_m);
+      res->replanned_paths.push_back(plan.path);
+      follower.SetPath(plan.path, goal.yaw);
+      return true;
+    };
+    // The torso camera at its rate. What it sees that the map does not explain is marked on the navigation's map
+    // (costmap_2d's obstacle layer: marked and kept); when that blocks the rest of the route, replan.
+    if (camera_every > 0 && k % camera_every == 0) {
+      unmapped_world = SenseObstacles(est, *nav->memory, laser_rng(), timer);
+      ++nav->obstacle_frames;
+      if (oc.mark_every_frame && !unmapped_world.empty()) {
+        int added = 0;
+        {
+          perception::StageTimer::ScopedStage s(timer, "obstacle_marking");
+          added = control::MarkObstacles(*nav->memory, unmapped_world);
+          unmapped_world.clear();  // all of it is in the map now
+          if (added > 0) nav->costmap = control::InflateObstacles(*nav->memory, n.inflation);
+        }
+        if (added > 0 &&
+            control::FirstBlockedOnPath(nav->costmap, follower.path(), {est.x, est.y}, oc.replan_skip_m).has_value() &&
+            !replan()) {
+          break;
+        }
+      }
+    }
     control::PathFollowerOutput out;
     {
       perception::StageTimer::ScopedStage s(timer, "navigation");
-      out = follower.Update(est, {}, dt);
+      std::vector<Eigen::Vector2d> obstacles_base;
+      obstacles_base.reserve(unmapped_world.size());
+      for (const auto& p : unmapped_world) obstacles_base.push_back(control::WorldToBase(est, p));
+      out = follower.Update(est, obstacles_base, dt);
     }
     if (out.status == control::PathFollowerOutput::Status::kArrived) {
       res->nav_success = true;
@@ -552,8 +669,16 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
       break;
     }
     if (out.status == control::PathFollowerOutput::Status::kBlocked) {
-      res->report["nav_outcome"] = "blocked";
-      break;
+      // Mark what blocks the corridor, inflate again and replan from here (the base stops this tick: the follower
+      // commands zero when blocked).
+      {
+        perception::StageTimer::ScopedStage s(timer, "obstacle_marking");
+        control::MarkObstacles(*nav->memory, unmapped_world);
+        unmapped_world.clear();
+        nav->costmap = control::InflateObstacles(*nav->memory, n.inflation);
+      }
+      spdlog::debug("t {:.1f}: blocked {:.2f} m ahead", t, out.blocked_at_m);
+      if (!replan()) break;
     }
     const control::SwerveInverseResult cmd = I.kinematics->InverseRateLimited(out.twist, commanded, dt);
     for (int m = 0; m < control::kSwerveModuleCount; ++m) commanded[m] = cmd.command.modules[m].steer_angle_rad;
@@ -574,6 +699,20 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
   M["nav_time_s"] = world.time() - t0;
   M["closest_obstacle_distance_m"] = closest;
   M["nav_collision_frames"] = collisions;
+  // What the robot marked: the cells of its map that the planning map does not hold (for the report).
+  res->marked_obstacle_points.clear();
+  for (int iy = 0; iy < nav->memory->height; ++iy) {
+    for (int ix = 0; ix < nav->memory->width; ++ix) {
+      if (nav->memory->At(ix, iy) == common::OccupancyGrid::kOccupied &&
+          I.planning_map.At(ix, iy) != common::OccupancyGrid::kOccupied) {
+        res->marked_obstacle_points.emplace_back(nav->memory->CenterX(ix), nav->memory->CenterY(iy));
+      }
+    }
+  }
+  M["nav_obstacles_placed"] = static_cast<double>(I.placed.size());
+  M["nav_replans"] = nav->replans;
+  M["obstacle_frames"] = nav->obstacle_frames;
+  if (!I.placed.empty()) M["unmapped_obstacle_clearance_m"] = clearance;
   return std::nullopt;
 }
 
@@ -603,7 +742,29 @@ void MobileManipulatorRunner::FinishNavigationMetrics(MobileManipulatorSeedResul
   res->report["nav_start"] = {res->start.x, res->start.y, res->start.yaw};
   res->report["predock_goal"] = {res->predock_goal.x, res->predock_goal.y, res->predock_goal.yaw};
   res->report["nav_success"] = res->nav_success;
-  for (const char* k : {"nav_time_s", "nav_path_length_m", "localisation_error_mean_m", "localisation_error_max_m"}) {
+  nlohmann::json obstacles = nlohmann::json::array(), replans = nlohmann::json::array(), marked = nlohmann::json::array();
+  for (const auto& o : res->obstacles) {
+    nlohmann::json corners = nlohmann::json::array();
+    const Eigen::Rotation2Dd R(o.pose.yaw);
+    for (const auto& sx : {1.0, -1.0, -1.0, 1.0}) {
+      const double sy = corners.size() < 2 ? 1.0 : -1.0;
+      const Eigen::Vector2d p = Eigen::Vector2d(o.pose.x, o.pose.y) +
+                                R * (o.center + Eigen::Vector2d(sx * o.half_extents.x(), sy * o.half_extents.y()));
+      corners.push_back({p.x(), p.y()});
+    }
+    obstacles.push_back({{"model", o.model}, {"pose", {o.pose.x, o.pose.y, o.pose.yaw}}, {"corners", corners}});
+  }
+  for (const auto& path : res->replanned_paths) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : path) pts.push_back({p.x(), p.y()});
+    replans.push_back(pts);
+  }
+  for (const auto& p : res->marked_obstacle_points) marked.push_back({p.x(), p.y()});
+  res->report["obstacles"] = obstacles;
+  res->report["replanned_paths"] = replans;
+  res->report["marked_obstacle_points"] = marked;
+  for (const char* k : {"nav_time_s", "nav_path_length_m", "localisation_error_mean_m", "localisation_error_max_m",
+                        "nav_replans", "unmapped_obstacle_clearance_m"}) {
     if (M.count(k)) res->report[k] = M.at(k);
   }
 }

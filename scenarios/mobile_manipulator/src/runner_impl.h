@@ -16,6 +16,7 @@
 #include "perception/aruco_marker_pose.h"
 #include "scenarios/core/stream_seed.h"
 #include "scenarios/mobile_manipulator/runner.h"
+#include "perception/depth_obstacle_points.h"
 #include "perception/part_pose_estimator.h"
 #include "sim/instance_geometry.h"
 #include "sim/specular_depth_model.h"
@@ -69,6 +70,26 @@ struct MobileManipulatorRunner::Impl {
   std::vector<std::unique_ptr<sim::SimulatedLaser>> lasers;
   std::vector<PlanarPose> X_base_laser;  // the lasers' mountings on the base (the robot's drawings)
   std::vector<int> start_cells;          // costmap cells a seed may start on
+  // Unmapped obstacles (nav_dock, fetch_part): one instance per model, parked below the floor unless placed; the
+  // torso D435 that sees them, its mounting on the base from the drawings.
+  struct ObstacleInstance {
+    std::string model, instance;
+    Eigen::AlignedBox2d footprint;  // in the obstacle's frame
+    Eigen::Isometry3d X_world = Eigen::Isometry3d::Identity();  // where it stands now (parked or placed)
+  };
+  std::vector<ObstacleInstance> obstacle_instances;
+  // Mocap poses return to the model's defaults on every reset: put the obstacles back where this seed has them.
+  void ApplyObstaclePoses() {
+    for (const auto& o : obstacle_instances) world->SetStaticPose(o.instance, o.X_world);
+  }
+  std::vector<MobileManipulatorSeedResult::PlacedObstacle> placed;  // this seed's
+  Eigen::AlignedBox2d robot_footprint;  // base frame, from the model's geoms at rest
+  int obstacle_camera = -1;
+  std::unique_ptr<sim::OffscreenRenderer> obstacle_renderer;
+  perception::CameraIntrinsics obstacle_intrinsics;
+  Eigen::Isometry3d X_base_obstacle_camera = Eigen::Isometry3d::Identity();
+  perception::DepthObstacleConfig obstacle_detection;  // the config's, with the footprint and floor height filled in
+
   // Task hand_eye_calibration: the wrist camera's renderer.
   std::unique_ptr<sim::OffscreenRenderer> wrist_renderer;
 
@@ -115,6 +136,7 @@ struct MobileManipulatorRunner::Impl {
   // Places the robot at rest at `pose`, wheels straight, and lets it settle on its wheels.
   std::optional<std::string> Place(const PlanarPose& pose) {
     world->Reset();
+    ApplyObstaclePoses();
     world->SetFreeBodyPose(robot, pose);
     world->Forward();
     drive->Command(*world, control::SwerveCommand{});

@@ -43,6 +43,14 @@ const MetricCatalogue& MobileManipulatorMetrics() {
     c.Add({"closest_obstacle_distance_m", "m", Pooling::kMean,
            "closest approach of the base's centre to a mapped obstacle cell while navigating"});
     c.Add({"nav_collision_frames", "count", Pooling::kSum, "navigation ticks in which the robot touched the scene"});
+    c.Add({"nav_obstacles_placed", "count", Pooling::kSum,
+           "unmapped obstacles placed on the run's planned route (navigation.obstacles)"});
+    c.Add({"nav_replans", "count", Pooling::kMean,
+           "global replans after the path follower reported the route blocked by what the torso camera saw"});
+    c.Add({"unmapped_obstacle_clearance_m", "m", Pooling::kMean,
+           "closest approach of the robot's footprint to an unmapped obstacle's footprint while navigating (runs with "
+           "obstacles)"});
+    c.Add({"obstacle_frames", "count", Pooling::kMean, "torso camera frames the navigation took"});
     c.Add({"localisation_error_mean_m", "m", Pooling::kMean, "mean distance of AMCL's estimate from the true base"});
     c.Add({"localisation_error_max_m", "m", Pooling::kMax, "largest distance of AMCL's estimate from the true base"});
     c.Add({"arrival_position_error_m", "m", Pooling::kMean, "true base to the pre-docking goal at arrival"});
@@ -107,6 +115,8 @@ const MetricCatalogue& MobileManipulatorMetrics() {
     c.Add({"hand_eye_translation_error_max_mm", "mm", P, "largest flange-camera translation error over the seeds"});
     c.Add({"hand_eye_rotation_error_max_mrad", "mrad", P, "largest flange-camera rotation error over the seeds"});
     c.Add({"closest_obstacle_distance_min_m", "m", P, "closest approach to a mapped obstacle over every run"});
+    c.Add({"unmapped_obstacle_clearance_min_m", "m", P,
+           "closest approach of the robot's footprint to an unmapped obstacle over every run with obstacles"});
     c.Add({"dock_success_rate_outside_reference_region", "1", P,
            "docked runs / runs whose cell lies outside the reference's failure region"});
     c.Add({"dock_success_rate_in_reference_region", "1", P, "docked runs / runs inside the reference's failure region"});
@@ -186,6 +196,14 @@ std::map<std::string, double> PoolMobileManipulatorMetrics(const std::vector<con
       }
     }
     pooled["closest_obstacle_distance_min_m"] = closest;
+    double clearance = NAN;
+    for (const auto* s : seeds) {
+      const auto it = s->record.metrics.find("unmapped_obstacle_clearance_m");
+      if (it != s->record.metrics.end() && std::isfinite(it->second)) {
+        clearance = std::isnan(clearance) ? it->second : std::min(clearance, it->second);
+      }
+    }
+    if (!std::isnan(clearance)) pooled["unmapped_obstacle_clearance_min_m"] = clearance;
   }
   return pooled;
 }

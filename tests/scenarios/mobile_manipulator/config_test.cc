@@ -141,6 +141,37 @@ TEST_F(MobileManipulatorConfigTest, ShippedNavDockLoadsAndNavigationMistakesName
   ExpectError(Yaml("nav_dock", "navigation: {lidar: 1}\n"), "navigation.lidar", "unknown key");
 }
 
+TEST_F(MobileManipulatorConfigTest, UnmappedObstaclesAndTheTorsoCameraLoadAndNameTheirMistakes) {
+  const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/nav_dock.yaml"));
+  ASSERT_EQ(c.navigation.obstacles.models.size(), 3u);
+  EXPECT_EQ(c.navigation.obstacles.models[1].model, "pallet_empty");
+  EXPECT_EQ(c.navigation.obstacles.per_seed, 2);
+  EXPECT_TRUE(c.navigation.obstacle_camera.enabled);
+  EXPECT_EQ(c.navigation.obstacle_camera.noise.kind, sim::DepthNoiseKind::kActiveStereo);
+  EXPECT_EQ(c.navigation.obstacle_camera.detection.min_points_per_cell, 3);
+  // fetch_part leaves them out: its numbers are the reference's operation without obstacles.
+  const auto f = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/fetch_part.yaml"));
+  EXPECT_EQ(f.navigation.obstacles.per_seed, 0);
+  EXPECT_FALSE(f.navigation.obstacle_camera.enabled);
+  const std::string camera = "  obstacle_camera: {rate_hz: 5}\n";
+  auto nav = [&](const std::string& body) { return Yaml("nav_dock", "navigation:\n" + body); };
+  EXPECT_EQ(LoadMobileManipulatorScenario(Write(nav("  obstacles: {models: [carton_stack], per_seed: 1}\n" + camera)))
+                .navigation.obstacles.models[0].model_file.find("obstacles/carton_stack.xml") != std::string::npos,
+            true);
+  ExpectError(nav("  obstacles: {models: [forklift], per_seed: 1}\n" + camera), "navigation.obstacles.models[0]",
+              "unknown obstacle");
+  ExpectError(nav("  obstacles: {models: [], per_seed: 0}\n"), "navigation.obstacles.models");
+  ExpectError(nav("  obstacles: {models: [carton_stack, carton_stack]}\n"), "navigation.obstacles.models[1]", "twice");
+  ExpectError(nav("  obstacles: {models: [carton_stack], per_seed: 2}\n" + camera), "navigation.obstacles.per_seed");
+  ExpectError(nav("  obstacles: {models: [carton_stack], per_seed: 1}\n"), "navigation.obstacle_camera", "required");
+  ExpectError(nav("  obstacle_camera: {depth_noise: lidar}\n"), "navigation.obstacle_camera.depth_noise");
+  ExpectError(nav("  obstacle_camera: {width: 4000}\n"), "navigation.obstacle_camera.width/height");
+  ExpectError(nav("  obstacle_camera: {min_height_m: 2.5, max_height_m: 2.0}\n"), "navigation.obstacle_camera.max_height_m");
+  ExpectError(nav("  obstacle_camera: {stride_px: 0}\n"), "navigation.obstacle_camera.stride_px");
+  ExpectError(nav("  obstacle_camera: {max_replans: -1}\n"), "navigation.obstacle_camera.max_replans");
+  ExpectError(nav("  obstacle_camera: {fov: 90}\n"), "navigation.obstacle_camera.fov", "unknown key");
+}
+
 TEST_F(MobileManipulatorConfigTest, ShippedHandEyeLoadsAndHandEyeMistakesNameTheField) {
   const auto c = LoadMobileManipulatorScenario(SourcePath("scenarios/mobile_manipulator/hand_eye_calibration.yaml"));
   EXPECT_EQ(c.task, MobileManipulatorScenarioConfig::Task::kHandEyeCalibration);

@@ -12,6 +12,7 @@
 #include "control/dijkstra_planner.h"
 #include "control/skill_state_machine.h"
 #include "control/touch_centroid_skill.h"
+#include "perception/depth_obstacle_points.h"
 #include "perception/part_pose_estimator.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/specular_depth_model.h"
@@ -72,7 +73,47 @@ struct EnvelopeCell {
 // map from a laser survey, AMCL on the two safety lasers with swerve wheel odometry, Dijkstra on the inflated map, the
 // path follower to a pre-docking pose in front of the station, then the docking law. Per seed: a start anywhere in
 // the free workshop, and the pre-docking pose on a ray at an angle from the station's normal.
+// Obstacles absent from the recorded map (paper 002, Sec. 2.1.1: the navigation avoids what its sensors see beyond the
+// map): models under models/obstacles/, one instance each in the scene, parked out of sight while the map is
+// recorded. Each seed places `per_seed` of them on its first planned route (between min_from_start and min_from_goal
+// along it, up to max_lateral_offset off it, any yaw, min_separation apart), each placement checked to leave a route
+// to the goal, so a seed tests avoidance and never asks for the impossible.
+struct UnmappedObstaclesConfig {
+  struct Model {
+    std::string model;       // models/obstacles/<model>.xml; its instance is "obstacle_<model>"
+    std::string model_file;  // resolved path
+  };
+  std::vector<Model> models;
+  int per_seed = 0;  // 0: none placed
+  double min_from_start_m = 2.0;
+  double min_from_goal_m = 2.5;
+  double max_lateral_offset_m = 0.3;
+  double min_separation_m = 3.0;
+};
+
+// The torso D435 as the navigation's obstacle sensor: depth frames at rate_hz through the active-stereo noise model,
+// lifted to obstacle points in the base frame (perception/depth_obstacle_points.h), those the map does not explain
+// marked on the navigation's copy of the map, which is inflated again; the route is replanned when they block it (or
+// when the path follower reports its corridor blocked), at most max_replans times a run.
+struct ObstacleCameraConfig {
+  bool enabled = false;
+  std::string camera = "torso_d435";
+  int width = 320, height = 240;
+  double rate_hz = 5.0;
+  sim::DepthNoiseConfig noise;  // kind active_stereo by default (set by the loader)
+  perception::DepthObstacleConfig detection;
+  double footprint_margin_m = 0.05;  // around the robot's own footprint: its own body, not an obstacle
+  double map_match_radius_m = 0.15;  // points this close to a mapped obstacle are that obstacle
+  // Mark every frame's unmapped points (costmap_2d's obstacle layer) and replan when they block the rest of the route,
+  // beyond replan_skip_m ahead; false: mark only when the follower reports its corridor blocked (stop, then replan).
+  bool mark_every_frame = true;
+  double replan_skip_m = 0.3;
+  int max_replans = 12;
+};
+
 struct NavigationConfig {
+  UnmappedObstaclesConfig obstacles;
+  ObstacleCameraConfig obstacle_camera;
   sim::MapSurveyConfig survey;  // the recorded map (heights: what the lasers see)
   std::vector<double> planning_heights_m = {0.05, 0.2, 0.5, 1.0, 1.5};  // the planning map adds what 3D sensors see
   control::InflationConfig inflation;

@@ -67,6 +67,17 @@ class MobileManipulatorSeedResult : public SeedResult {
   std::vector<Eigen::Vector2d> planned_path;
   std::vector<common::PlanarPose> nav_truth, nav_estimate;
   bool nav_success = false;
+  // Unmapped obstacles placed this seed (world pose of each, its model and footprint) and the routes replanned around
+  // what the torso camera saw of them.
+  struct PlacedObstacle {
+    std::string model;
+    common::PlanarPose pose;
+    Eigen::Vector2d half_extents = Eigen::Vector2d::Zero();
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();  // of the footprint, in the obstacle's frame
+  };
+  std::vector<PlacedObstacle> obstacles;
+  std::vector<std::vector<Eigen::Vector2d>> replanned_paths;
+  std::vector<Eigen::Vector2d> marked_obstacle_points;  // world: what the robot marked on its map
   nlohmann::json report;  // per-seed block of the report page
   std::string part;       // task fetch_part: the part this run fetches
   control::BehaviourTrace behaviour_trace;  // and the states it went through
@@ -98,8 +109,25 @@ class MobileManipulatorRunner {
     std::unique_ptr<control::SwerveOdometry> odometry;
     std::mt19937_64 laser_rng;
     std::array<double, control::kSwerveModuleCount> commanded{};  // the modules' last steering commands
+    // The navigation's own map: the planning map plus the unmapped obstacles it marked when blocked this run, and
+    // its inflation (what the planner plans on). Empty until the first leg starts.
+    std::optional<common::OccupancyGrid> memory;
+    control::CostMap costmap;
+    int replans = 0;  // over the run
+    int obstacle_frames = 0;  // torso camera frames taken
   };
-  void PrepareNavigation();
+  // Parks the unmapped obstacles out of sight (below the floor).
+  void ParkObstacles();
+  // Places this seed's unmapped obstacles on the route from `start` to `goal` planned on the recorded map, each
+  // placement checked to leave a route (ground truth: this is the scenario generator, not the robot).
+  void PlaceUnmappedObstacles(int seed, const common::PlanarPose& start, const common::PlanarPose& goal,
+                              MobileManipulatorSeedResult* res);
+  // One torso D435 frame: unmapped obstacle points, world frame (through the pose estimate `est`).
+  std::vector<Eigen::Vector2d> SenseObstacles(const common::PlanarPose& est, const common::OccupancyGrid& memory,
+                                              uint64_t noise_seed, perception::StageTimer* timer);
+  // Clearance between the robot's footprint at the true pose and the nearest placed obstacle (inf: none placed).
+  double UnmappedObstacleClearance() const;
+  void PrepareNavigation(sim::GlContext& gl);
   // The docking reference: the robot placed at the docked pose, the marker seen through the stated camera.
   std::optional<std::string> RecordReference(const CalibrationError& calibration_error, DockingReference* ref);
 

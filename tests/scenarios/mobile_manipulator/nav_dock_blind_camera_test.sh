@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The avoidance in aimm/nav_dock is the torso camera's doing: the shipped scenario with the camera blinded (no cell
+# ever holds enough pixels to count as an obstacle; navigation timeout 30 s, seed 1 arrives in 18 s when it sees) must fail its criteria on a seed whose route the obstacles block,
+# by touching an obstacle or by not arriving, while the shipped scenario passes on the same seed (the regression test).
+#   usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR
+set -u
+testbed=${1:?usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+scratch=${2:?usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
+rm -rf "$scratch"
+mkdir -p "$scratch"
+# The scenario beside the shipped one, so that its relative scene path still resolves; removed on exit.
+blind="$repo/scenarios/mobile_manipulator/.nav_dock_blind_$$.yaml"
+trap 'rm -f "$blind"' EXIT
+sed -e 's/^name: aimm\/nav_dock$/name: aimm\/nav_dock_blind/' \
+    -e 's/^\(    min_points_per_cell:\) 3$/\1 1000000/' \
+    -e 's/^\(  timeout_s:\) 120$/\1 30/' \
+    "$repo/scenarios/mobile_manipulator/nav_dock.yaml" > "$blind"
+if ! grep -q "min_points_per_cell: 1000000" "$blind"; then
+  echo "FAIL: could not blind the camera (nav_dock.yaml's obstacle_camera.min_points_per_cell changed?)"
+  exit 1
+fi
+"$testbed" run "$blind" --seed 1 --out "$scratch/out" > "$scratch/log" 2>&1
+rc=$?
+if [ "$rc" -ne 1 ]; then
+  echo "FAIL: the blinded run exited with $rc (expected 1: criteria failed)"
+  tail -5 "$scratch/log"
+  exit 1
+fi
+# Why it failed: the obstacles were placed, never marked, and the base touched one or did not get through.
+/usr/bin/python3 - "$scratch/out/runs.jsonl" <<'PY' || exit 1
+import json, sys
+run = json.loads(open(sys.argv[1]).readline())
+m = run["metrics"]
+print("blinded seed 1:", {k: m.get(k) for k in ("nav_obstacles_placed", "nav_replans", "nav_collision_frames", "nav_success",
+                                                 "unmapped_obstacle_clearance_m")})
+assert m["nav_obstacles_placed"] >= 1, "no obstacle placed"
+assert m["nav_replans"] == 0, "a blind camera cannot have caused a replan"
+assert m["nav_collision_frames"] > 0 or m["nav_success"] < 0.5, "the blind robot got through untouched"
+PY
+echo "PASS"
