@@ -261,14 +261,24 @@ std::vector<Eigen::Vector2d> FilterMappedObstacles(const common::OccupancyGrid& 
   return unmapped;
 }
 
-int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world) {
+int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world, double padding_m) {
+  if (!(padding_m >= 0.0) || !std::isfinite(padding_m)) throw std::invalid_argument("MarkObstacles: padding_m must be >= 0");
   int added = 0;
+  auto mark = [&](int x, int y) {
+    if (!grid.Contains(x, y) || grid.At(x, y) == common::OccupancyGrid::kOccupied) return;
+    grid.At(x, y) = common::OccupancyGrid::kOccupied;
+    ++added;
+  };
+  const int r = static_cast<int>(std::ceil(padding_m / grid.resolution));
   for (const Eigen::Vector2d& q : points_world) {
     if (!q.allFinite()) continue;
     const int x = grid.CellX(q.x()), y = grid.CellY(q.y());
-    if (!grid.Contains(x, y) || grid.At(x, y) == common::OccupancyGrid::kOccupied) continue;
-    grid.At(x, y) = common::OccupancyGrid::kOccupied;
-    ++added;
+    mark(x, y);  // the point's own cell, always
+    for (int dy = -r; dy <= r && padding_m > 0.0; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (std::hypot(grid.CenterX(x + dx) - q.x(), grid.CenterY(y + dy) - q.y()) <= padding_m) mark(x + dx, y + dy);
+      }
+    }
   }
   return added;
 }

@@ -1,5 +1,6 @@
 #include "perception/depth_obstacle_points.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -67,6 +68,22 @@ DepthObstacleResult ObstaclePointsFromDepth(const cv::Mat& depth, const CameraIn
     if (c.count >= config.min_points_per_cell) out.points_base.push_back(c.sum / c.count);
   }
   return out;
+}
+
+std::vector<Eigen::Vector2d> ObstaclePointsFromScan(const LaserScan& scan, const common::PlanarPose& X_base_scanner,
+                                                    double max_range_m) {
+  if (!(max_range_m > 0.0)) throw std::invalid_argument("ObstaclePointsFromScan: max_range_m must be > 0");
+  const double limit = std::min(scan.range_max, max_range_m);
+  const double c = std::cos(X_base_scanner.yaw), s = std::sin(X_base_scanner.yaw);
+  std::vector<Eigen::Vector2d> points;
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r > limit) continue;
+    const double b = scan.Bearing(static_cast<int>(i));
+    const double x = r * std::cos(b), y = r * std::sin(b);
+    points.emplace_back(X_base_scanner.x + c * x - s * y, X_base_scanner.y + s * x + c * y);
+  }
+  return points;
 }
 
 }  // namespace perception

@@ -4,8 +4,9 @@ description: >-
   Navigation and accurate docking of paper 002 (Sec. 2.1.1 and 4): from a start anywhere in the workshop the AIMM
   localises on its recorded laser map (AMCL on the two safety lasers with swerve wheel odometry), plans with Dijkstra
   on the inflated map, follows the path to a pre-docking pose in front of the workstation's station (on a ray 0 to 30
-  deg from its normal), and docks on the station's ArUco marker with the docking law at 20 Hz. The reference
-  succeeded 40 of 40 times from different starts and target orientations.
+  deg from its normal), and docks on the station's ArUco marker with the docking law at 20 Hz. Obstacles the map does
+  not hold stand on each seed's route; the torso D435 and the lasers mark them on the navigation's map and it replans
+  round them. The reference succeeded 40 of 40 times from different starts and target orientations.
 scene: ../../scenes/workshop.xml
 task: nav_dock
 seeds: 40
@@ -32,11 +33,12 @@ navigation:
   predock_max_angle_deg: 0
   timeout_s: 120
   # Obstacles absent from the recorded map, placed on each seed's first planned route: only the torso D435 sees all
-  # of them (the empty pallet lies below the lasers' plane, the trolley shows them only its legs).
+  # of them (the empty pallet lies below the lasers' plane, the trolley shows them only its legs), and only the lasers
+  # see them in the last metre before the base (the D435 sees the floor from 1.2 m ahead).
   obstacles:
     models: [carton_stack, pallet_empty, tool_trolley]
     per_seed: 2
-    min_from_start_m: 2.0
+    min_from_start_m: 2.5
     min_from_goal_m: 2.5
     max_lateral_offset_m: 0.3
     min_separation_m: 3.0
@@ -49,6 +51,9 @@ navigation:
     max_range_m: 4.0
     min_height_m: 0.06
     min_points_per_cell: 3
+    mark_padding_m: 0.15
+    laser_max_range_m: 3.0          # the lasers mark too (0: the camera alone)
+    laser_map_match_radius_m: 0.25
     max_replans: 12
 docking:
   marker_id: 7

@@ -222,6 +222,15 @@ TEST(PathFollower, MarkObstaclesCountsOnlyNewCells) {
   EXPECT_EQ(MarkObstacles(grid, {{0.25, 0.25}, {0.51, 0.52}, {0.55, 0.58}, {3.0, 0.5}}), 1);
   EXPECT_EQ(grid.At(5, 5), common::OccupancyGrid::kOccupied);
   EXPECT_EQ(MarkObstacles(grid, {{0.51, 0.52}}), 0);
+  // Padded around (0.75, 0.75), the centre of cell (7, 7): by 0.12 m the cell and its four edge neighbours (centres
+  // 0.1 m away), by 0.15 m also the four diagonal ones (0.141 m).
+  EXPECT_EQ(MarkObstacles(grid, {{0.75, 0.75}}, 0.12), 5);
+  EXPECT_EQ(grid.At(6, 7), common::OccupancyGrid::kOccupied);
+  EXPECT_EQ(grid.At(6, 6), common::OccupancyGrid::kFree);
+  EXPECT_EQ(MarkObstacles(grid, {{0.75, 0.75}}, 0.15), 4);
+  EXPECT_EQ(grid.At(6, 6), common::OccupancyGrid::kOccupied);
+  EXPECT_EQ(grid.At(9, 7), common::OccupancyGrid::kFree);
+  EXPECT_THROW(MarkObstacles(grid, {{0.5, 0.5}}, -0.1), std::invalid_argument);
 }
 
 TEST(PathFollower, FirstBlockedOnPathFindsAMarkedObstacleAheadOnly) {

@@ -156,6 +156,24 @@ TEST(DepthObstaclePoints, RangeLimitAndStrideReduceTheWork) {
   EXPECT_FALSE(strided.points_base.empty());
 }
 
+TEST(DepthObstaclePoints, ScanReturnsBecomeBaseFramePointsWithinRange) {
+  LaserScan scan;
+  scan.angle_min = -M_PI / 2;
+  scan.angle_increment = M_PI / 2;
+  scan.range_min = 0.1;
+  scan.range_max = 10.0;
+  scan.ranges = {1.0, std::numeric_limits<double>::infinity(), 3.0};  // right, no return ahead, left at 3 m
+  // A scanner at the base's front-left corner, turned +45 deg (the AIMM's laser_front).
+  const common::PlanarPose mount{0.625, 0.425, M_PI / 4};
+  const auto all = ObstaclePointsFromScan(scan, mount, 5.0);
+  ASSERT_EQ(all.size(), 2u);
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR((all[0] - Eigen::Vector2d(0.625 + h, 0.425 - h)).norm(), 0.0, 1e-12);        // bearing -90 + 45
+  EXPECT_NEAR((all[1] - Eigen::Vector2d(0.625 - 3 * h, 0.425 + 3 * h)).norm(), 0.0, 1e-12);  // bearing +90 + 45
+  EXPECT_EQ(ObstaclePointsFromScan(scan, mount, 2.0).size(), 1u);  // the 3 m return is beyond the limit
+  EXPECT_THROW(ObstaclePointsFromScan(scan, mount, 0.0), std::invalid_argument);
+}
+
 TEST(DepthObstaclePoints, BadInputThrows) {
   const cv::Mat depth = Render({});
   DepthObstacleConfig c = Config();

@@ -50,11 +50,11 @@ add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
-# Blinding aimm/nav_dock's torso camera makes it fail: the avoidance the regression test sees is the camera's.
-add_test(NAME scenario.mobile_manipulator.nav_dock_blind_camera
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mobile_manipulator/nav_dock_blind_camera_test.sh $<TARGET_FILE:testbed>
+# Blinding aimm/nav_dock's obstacle sensing (torso camera, lasers' marking) makes it fail: the avoidance is theirs.
+add_test(NAME scenario.mobile_manipulator.nav_dock_blind
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mobile_manipulator/nav_dock_blind_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/nav_dock_blind_scratch)
-set_tests_properties(scenario.mobile_manipulator.nav_dock_blind_camera PROPERTIES TIMEOUT 900 LABELS scenario)
+set_tests_properties(scenario.mobile_manipulator.nav_dock_blind PROPERTIES TIMEOUT 900 LABELS scenario)
 
 # Compares a replayed seed (`testbed run FILE --seed K`) with the same seed of the full run (RegressionScenarios).
 add_executable(scenarios_replay_check ${CMAKE_CURRENT_SOURCE_DIR}/replay_check.cc)

@@ -108,7 +108,9 @@ std::vector<Eigen::Vector2d> FilterMappedObstacles(const common::OccupancyGrid& 
 // Marks the cells containing the given world points occupied (points off the grid are skipped): the obstacle the
 // follower reported, entered into a copy of the map before re-inflating and replanning. Returns how many cells were
 // not occupied before (0: nothing new, no need to inflate again).
-int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world);
+// With padding_m > 0 every cell whose centre lies within padding_m of a point is marked: a sensor that sees only the
+// faces turned toward it, with range noise, leaves the rest of an obstacle's extent unmarked otherwise.
+int MarkObstacles(common::OccupancyGrid& grid, const std::vector<Eigen::Vector2d>& points_world, double padding_m = 0.0);
 
 // Whether the rest of `path` (world waypoints) is still passable on `costmap`: sampled at the costmap's resolution
 // from the path point closest to `from_world`, skipping the first skip_m of it (where the robot already stands: an

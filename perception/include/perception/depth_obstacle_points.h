@@ -3,7 +3,9 @@
 // obstacle layer fed by a depth camera: each valid depth pixel (on a stride) is lifted into the base frame, kept when
 // it stands between a floor margin and the robot's height, and dropped onto the floor plane; a 2D grid then keeps the
 // cells that enough pixels fell into, so that isolated stereo speckles and the floor's noise do not become obstacles.
-// What comes out is base-frame points for control::FilterMappedObstacles and control::PathFollower.
+// What comes out is base-frame points for control::FilterMappedObstacles and control::PathFollower. The safety lasers'
+// scans give the same kind of points (ObstaclePointsFromScan): the 2D costmap's own obstacle source, which sees what
+// crosses the scan plane all round, close to the base, where the camera's view of the floor does not reach.
 #pragma once
 
 #include <vector>
@@ -11,6 +13,8 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "common/planar_pose.h"
+#include "perception/laser_scan.h"
 #include "perception/types.h"
 
 namespace perception {
@@ -46,5 +50,10 @@ struct DepthObstacleResult {
 // invalid config.
 DepthObstacleResult ObstaclePointsFromDepth(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
                                             const Eigen::Isometry3d& X_base_camera, const DepthObstacleConfig& config);
+
+// The returns of `scan` (finite, within [range_min, min(range_max, max_range_m)]) as points in the base frame of a
+// scanner mounted at X_base_scanner. Throws std::invalid_argument on a non-positive max_range_m.
+std::vector<Eigen::Vector2d> ObstaclePointsFromScan(const LaserScan& scan, const common::PlanarPose& X_base_scanner,
+                                                    double max_range_m);
 
 }  // namespace perception

@@ -31,6 +31,15 @@ std::vector<double> NumberList(Fields& f, const std::string& key, double scale) 
   f.Fail(f.Path(key), "expected a non-empty list of numbers");
 }
 
+// A camera's `width` and `height` (pixels) under `at`.
+void ReadImageSize(Fields& k, const std::string& at, int* width, int* height) {
+  k.Optional("width", width);
+  k.Optional("height", height);
+  if (*width < 16 || *height < 16 || *width > 1280 || *height > 1024) {
+    k.Fail(at + ".width/height", "must be within 16..1280 x 16..1024 pixels");
+  }
+}
+
 bool Contains(const std::vector<double>& v, double x) {
   return std::any_of(v.begin(), v.end(), [&](double y) { return std::abs(x - y) < 1e-9; });
 }
@@ -92,14 +101,11 @@ void ReadObstacles(const std::string& path, const std::string& models_dir, Field
     cam.enabled = true;
     Fields k(path, "navigation.obstacle_camera", n.Node("obstacle_camera"),
              {"camera", "width", "height", "rate_hz", "depth_noise", "stride_px", "max_range_m", "min_height_m",
-              "max_height_m", "min_points_per_cell", "footprint_margin_m", "map_match_radius_m", "mark_every_frame",
+              "max_height_m", "min_points_per_cell", "footprint_margin_m", "map_match_radius_m", "mark_every_frame", "mark_padding_m", "laser_max_range_m",
+              "laser_map_match_radius_m",
               "replan_skip_m", "max_replans"});
     k.Optional("camera", &cam.camera);
-    k.Optional("width", &cam.width);
-    k.Optional("height", &cam.height);
-    if (cam.width < 16 || cam.height < 16 || cam.width > 1280 || cam.height > 1024) {
-      k.Fail("navigation.obstacle_camera.width/height", "must be within 16..1280 x 16..1024 pixels");
-    }
+    ReadImageSize(k, "navigation.obstacle_camera", &cam.width, &cam.height);
     cam.rate_hz = k.Positive("rate_hz", cam.rate_hz);
     if (k.Has("depth_noise")) {
       std::string kind;
@@ -120,6 +126,9 @@ void ReadObstacles(const std::string& path, const std::string& models_dir, Field
     cam.map_match_radius_m = k.Positive("map_match_radius_m", cam.map_match_radius_m);
     k.Optional("mark_every_frame", &cam.mark_every_frame);
     cam.replan_skip_m = k.NonNegative("replan_skip_m", cam.replan_skip_m);
+    cam.mark_padding_m = k.NonNegative("mark_padding_m", cam.mark_padding_m);
+    cam.laser_max_range_m = k.NonNegative("laser_max_range_m", cam.laser_max_range_m);
+    cam.laser_map_match_radius_m = k.Positive("laser_map_match_radius_m", cam.laser_map_match_radius_m);
     k.Optional("max_replans", &cam.max_replans);
     if (cam.max_replans < 0) k.Fail("navigation.obstacle_camera.max_replans", "must be >= 0");
     try {
@@ -452,11 +461,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     k.Optional("dictionary", &d.dictionary);
     d.marker_side_m = k.Positive("marker_side_m", d.marker_side_m);
     k.Optional("camera", &d.camera);
-    k.Optional("width", &d.width);
-    k.Optional("height", &d.height);
-    if (d.width < 16 || d.height < 16 || d.width > 1280 || d.height > 1024) {
-      k.Fail("docking.width/height", "must be within 16..1280 x 16..1024 pixels");
-    }
+    ReadImageSize(k, "docking", &d.width, &d.height);
     d.rate_hz = k.Positive("rate_hz", d.rate_hz);
     if (k.Has("controller")) ReadController(Fields(path, "docking.controller", k.Node("controller"),
                                                    {"linear_gain", "angular_gain", "max_linear_mps", "max_angular_deg_s",

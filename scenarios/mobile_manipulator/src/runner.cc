@@ -595,8 +595,8 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
       amcl.Predict(perception::RelativePlanar(last_odom, odometry.pose()));
       last_odom = odometry.pose();
     }
+    std::vector<perception::LaserScan> scans;
     if (k % laser_every == 0) {
-      std::vector<perception::LaserScan> scans;
       {
         perception::StageTimer::ScopedStage s(timer, "laser_scan");
         for (const auto& laser : I.lasers) scans.push_back(laser->Scan(world, &laser_rng));
@@ -635,25 +635,40 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
       follower.SetPath(plan.path, goal.yaw);
       return true;
     };
-    // The torso camera at its rate. What it sees that the map does not explain is marked on the navigation's map
-    // (costmap_2d's obstacle layer: marked and kept); when that blocks the rest of the route, replan.
+    // What the torso camera (at its rate) and the lasers (with each scan) see that the map does not explain is marked
+    // on the navigation's map (costmap_2d's obstacle layer: marked and kept); when that blocks the rest of the route,
+    // replan. False when the run cannot go on (the outcome set).
+    auto mark = [&](std::vector<Eigen::Vector2d>* points_world) {
+      if (!oc.mark_every_frame || points_world->empty()) return true;
+      int added = 0;
+      {
+        perception::StageTimer::ScopedStage s(timer, "obstacle_marking");
+        added = control::MarkObstacles(*nav->memory, *points_world, oc.mark_padding_m);
+        points_world->clear();  // all of it is in the map now
+        if (added > 0) nav->costmap = control::InflateObstacles(*nav->memory, n.inflation);
+      }
+      if (added == 0) return true;
+      if (!control::FirstBlockedOnPath(nav->costmap, follower.path(), {est.x, est.y}, oc.replan_skip_m)) return true;
+      return replan();
+    };
     if (camera_every > 0 && k % camera_every == 0) {
       unmapped_world = SenseObstacles(est, *nav->memory, laser_rng(), timer);
       ++nav->obstacle_frames;
-      if (oc.mark_every_frame && !unmapped_world.empty()) {
-        int added = 0;
-        {
-          perception::StageTimer::ScopedStage s(timer, "obstacle_marking");
-          added = control::MarkObstacles(*nav->memory, unmapped_world);
-          unmapped_world.clear();  // all of it is in the map now
-          if (added > 0) nav->costmap = control::InflateObstacles(*nav->memory, n.inflation);
-        }
-        if (added > 0 &&
-            control::FirstBlockedOnPath(nav->costmap, follower.path(), {est.x, est.y}, oc.replan_skip_m).has_value() &&
-            !replan()) {
-          break;
+      if (!mark(&unmapped_world)) break;
+    }
+    if (oc.enabled && oc.laser_max_range_m > 0.0 && !scans.empty()) {
+      std::vector<Eigen::Vector2d> seen;
+      {
+        perception::StageTimer::ScopedStage s(timer, "obstacle_points");
+        for (size_t i = 0; i < scans.size(); ++i) {
+          const auto base = control::FilterMappedObstacles(
+              *nav->memory, est, perception::ObstaclePointsFromScan(scans[i], I.X_base_laser[i], oc.laser_max_range_m),
+              oc.laser_map_match_radius_m);
+          for (const auto& p : base) seen.push_back(control::BaseToWorld(est, p));
         }
       }
+      unmapped_world.insert(unmapped_world.end(), seen.begin(), seen.end());
+      if (!mark(&unmapped_world)) break;
     }
     control::PathFollowerOutput out;
     {
@@ -673,7 +688,7 @@ std::optional<std::string> MobileManipulatorRunner::DriveTo(const PlanarPose& go
       // commands zero when blocked).
       {
         perception::StageTimer::ScopedStage s(timer, "obstacle_marking");
-        control::MarkObstacles(*nav->memory, unmapped_world);
+        control::MarkObstacles(*nav->memory, unmapped_world, oc.mark_padding_m);
         unmapped_world.clear();
         nav->costmap = control::InflateObstacles(*nav->memory, n.inflation);
       }

@@ -132,8 +132,9 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
   std::vector<size_t> order(I.obstacle_instances.size());
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
-  const Rect start_rect{start, I.robot_footprint.center(), 0.5 * I.robot_footprint.sizes()};
-  const Rect goal_rect{goal, I.robot_footprint.center(), 0.5 * I.robot_footprint.sizes()};
+  // The base turns in place at its start (to face its route) and at its goal: the circle its footprint sweeps there,
+  // plus a margin, stays clear.
+  const double sweep = (0.5 * I.robot_footprint.sizes()).norm() + I.robot_footprint.center().norm() + 0.3;
   common::OccupancyGrid with_placed = I.planning_map;
   std::vector<double> used;
   for (int k = 0; k < o.per_seed; ++k) {
@@ -160,7 +161,14 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
       const bool on_free_floor = std::all_of(cells.begin(), cells.end(), [&](const auto& c) {
         return I.planning_map.At(c.first, c.second) == common::OccupancyGrid::kFree;
       });
-      if (!on_free_floor || RectDistance(rect, start_rect) < 0.5 || RectDistance(rect, goal_rect) < 0.5) continue;
+      // min_from_start/goal hold in a straight line too, not only along the route: a route that doubles back must not
+      // put an obstacle in the camera's blind zone at the start (the floor comes into view 1.2 m ahead of the base).
+      const Rect at_start{start, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+      const Rect at_goal{goal, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+      if (!on_free_floor || RectDistance(rect, at_start) < std::max(sweep, o.min_from_start_m) ||
+          RectDistance(rect, at_goal) < std::max(sweep, o.min_from_goal_m)) {
+        continue;
+      }
       // A route must remain with it (and the ones before it) in the map.
       common::OccupancyGrid trial = with_placed;
       for (const auto& c : cells) trial.At(c.first, c.second) = common::OccupancyGrid::kOccupied;

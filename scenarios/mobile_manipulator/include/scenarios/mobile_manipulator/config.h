@@ -76,8 +76,9 @@ struct EnvelopeCell {
 // Obstacles absent from the recorded map (paper 002, Sec. 2.1.1: the navigation avoids what its sensors see beyond the
 // map): models under models/obstacles/, one instance each in the scene, parked out of sight while the map is
 // recorded. Each seed places `per_seed` of them on its first planned route (between min_from_start and min_from_goal
-// along it, up to max_lateral_offset off it, any yaw, min_separation apart), each placement checked to leave a route
-// to the goal, so a seed tests avoidance and never asks for the impossible.
+// along it, and the footprint that far from the start and goal in a straight line too; up to max_lateral_offset off
+// it, any yaw, min_separation apart), each placement checked to leave a route to the goal, so a seed tests avoidance
+// and never asks for the impossible.
 struct UnmappedObstaclesConfig {
   struct Model {
     std::string model;       // models/obstacles/<model>.xml; its instance is "obstacle_<model>"
@@ -107,6 +108,13 @@ struct ObstacleCameraConfig {
   // Mark every frame's unmapped points (costmap_2d's obstacle layer) and replan when they block the rest of the route,
   // beyond replan_skip_m ahead; false: mark only when the follower reports its corridor blocked (stop, then replan).
   bool mark_every_frame = true;
+  // Marks reach this far around each point: the camera sees an obstacle's near faces only, through z^2 stereo noise.
+  double mark_padding_m = 0.15;
+  // The safety lasers as a second obstacle source (the 2D costmap's own): their returns within this range that the
+  // map does not explain within laser_map_match_radius_m. They see what crosses their plane (0.20 m) all round, also
+  // the last metre in front of the base, which the torso camera's view of the floor does not reach. 0: camera only.
+  double laser_max_range_m = 3.0;
+  double laser_map_match_radius_m = 0.25;
   double replan_skip_m = 0.3;
   int max_replans = 12;
 };

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The avoidance in aimm/nav_dock is the torso camera's doing: the shipped scenario with the camera blinded (no cell
-# ever holds enough pixels to count as an obstacle; navigation timeout 30 s, seed 1 arrives in 18 s when it sees) must fail its criteria on a seed whose route the obstacles block,
+# The avoidance in aimm/nav_dock is its obstacle sensing's doing: the shipped scenario with the torso camera blinded (no
+# cell ever holds enough pixels to count as an obstacle) and the lasers' marking off (they still localise; navigation
+# timeout 30 s, seed 1 arrives in 18 s when it sees) must fail its criteria on a seed whose route the obstacles block,
 # by touching an obstacle or by not arriving, while the shipped scenario passes on the same seed (the regression test).
-#   usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR
+#   usage: nav_dock_blind_test.sh TESTBED_EXECUTABLE SCRATCH_DIR
 set -u
-testbed=${1:?usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
-scratch=${2:?usage: nav_dock_blind_camera_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+testbed=${1:?usage: nav_dock_blind_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
+scratch=${2:?usage: nav_dock_blind_test.sh TESTBED_EXECUTABLE SCRATCH_DIR}
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 rm -rf "$scratch"
 mkdir -p "$scratch"
@@ -15,9 +16,10 @@ trap 'rm -f "$blind"' EXIT
 sed -e 's/^name: aimm\/nav_dock$/name: aimm\/nav_dock_blind/' \
     -e 's/^\(    min_points_per_cell:\) 3$/\1 1000000/' \
     -e 's/^\(  timeout_s:\) 120$/\1 30/' \
+    -e 's/^\(    laser_max_range_m:\) 3.0\(.*\)$/\1 0\2/' \
     "$repo/scenarios/mobile_manipulator/nav_dock.yaml" > "$blind"
-if ! grep -q "min_points_per_cell: 1000000" "$blind"; then
-  echo "FAIL: could not blind the camera (nav_dock.yaml's obstacle_camera.min_points_per_cell changed?)"
+if ! grep -q "min_points_per_cell: 1000000" "$blind" || ! grep -q "laser_max_range_m: 0 " "$blind"; then
+  echo "FAIL: could not blind the obstacle sensing (nav_dock.yaml's obstacle_camera.min_points_per_cell or laser_max_range_m changed?)"
   exit 1
 fi
 "$testbed" run "$blind" --seed 1 --out "$scratch/out" > "$scratch/log" 2>&1
