@@ -1,10 +1,12 @@
 // The `testbed` command line. It parses arguments and dispatches to the scenario core; it knows no system by
 // name (they register themselves through scenarios/cli/CMakeLists.txt).
 //   testbed run SCENARIO.yaml [--seeds N | --seed K|K-L|K,M] [--ci] [--out DIR] [--gl osmesa|egl] [--save-frames K]
+//                             [--baseline SUMMARY.json]
 //   testbed dataset SCENARIO.yaml [...]     the same as run, for a file of kind dataset_cell
 //   testbed suite DIR [--ci] [--out DIR] [...]   every *.yaml under DIR, one results table
 //   testbed systems                         the registered kinds and their metrics
-// Exit codes: 0 every criterion held, 1 a criterion failed, 2 bad input (nothing written), 3 internal error.
+// Exit codes: 0 every criterion held, 1 a criterion failed or a metric regressed significantly against --baseline,
+// 2 bad input (nothing written), 3 internal error.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -16,6 +18,7 @@
 #include <sstream>
 
 #include "registered_systems.h"
+#include "scenarios/core/baseline.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/scenario_runner.h"
 #include "scenarios/core/system_registry.h"
@@ -51,17 +54,36 @@ std::string CommandLine(int argc, char** argv) {
   return out;
 }
 
+// A scenario is good when its criteria held and nothing regressed against the baseline.
+bool Good(const ScenarioSummary& s) { return s.passed && (!s.baseline || s.baseline->Regressions().empty()); }
+
 void PrintTable(const std::vector<ScenarioSummary>& all) {
   std::printf("\n%-36s %-7s %s\n", "scenario", "result", "criteria (value op threshold)");
   for (const auto& s : all) {
     std::ostringstream crit;
     for (const auto& k : s.criteria) {
       char buf[200];
-      std::snprintf(buf, sizeof buf, "%s%s %.4g %s %.4g", k.passed ? "" : "!", k.metric.c_str(), k.value, k.op.c_str(),
-                    k.threshold);
+      if (k.confidence > 0.0) {  // the bound is what was compared
+        std::snprintf(buf, sizeof buf, "%s%s %.4g [%g%% %s %.4g] %s %.4g", k.passed ? "" : "!", k.metric.c_str(),
+                      k.value, 100.0 * k.confidence, k.op == "<=" ? "high" : "low", k.bound, k.op.c_str(), k.threshold);
+      } else {
+        std::snprintf(buf, sizeof buf, "%s%s %.4g %s %.4g", k.passed ? "" : "!", k.metric.c_str(), k.value,
+                      k.op.c_str(), k.threshold);
+      }
       crit << (crit.tellp() > 0 ? "; " : "") << buf;
     }
-    std::printf("%-36s %-7s %s\n", s.scenario_name.c_str(), s.passed ? "PASS" : "FAIL", crit.str().c_str());
+    std::printf("%-36s %-7s %s\n", s.scenario_name.c_str(), Good(s) ? "PASS" : "FAIL", crit.str().c_str());
+  }
+}
+
+// The comparison with --baseline: one line per metric, the regressions marked.
+void PrintBaseline(const ScenarioSummary& s) {
+  if (!s.baseline) return;
+  std::printf("\nbaseline %s\n%-36s %12s %12s %9s  %s\n", s.baseline->file.c_str(), "metric", "baseline", "now",
+              "p", "verdict");
+  for (const auto& [name, v] : s.baseline->metrics) {
+    std::printf("%-36s %12.4g %12.4g %9.3g  %s%s\n", name.c_str(), v.baseline_value, v.value, v.p_value,
+                v.verdict.c_str(), v.verdict == "worse" ? "  (regression)" : "");
   }
 }
 
@@ -84,7 +106,7 @@ int main(int argc, char** argv) {
 
   CLI::App app{"Simulation-backed integration testbed for assistive and industrial mobile robots"};
   app.require_subcommand(1);
-  std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa", log_level = "info", seed_spec;
+  std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa", log_level = "info", seed_spec, baseline_file;
   int seeds = 0, save_frames = 0;
   bool ci = false;
   auto* run = app.add_subcommand("run", "run one scenario (any kind: " + registry.KindList() + ")");
@@ -96,6 +118,9 @@ int main(int argc, char** argv) {
                   ->check(CLI::Range(1, 100000));
     sub->add_option("--seed", seed_spec, "run exactly these seeds: K, K-L or a list (K,M-N); replays a seed of a full run")
         ->excludes(n);
+    sub->add_option("--baseline", baseline_file,
+                    "summary.json of an earlier run of this scenario: mark each metric better, worse or unchanged "
+                    "(seed noise accounted for) and fail on a significant regression");
   }
   auto* suite = app.add_subcommand("suite", "run every scenario under a folder and print a results table");
   suite->add_option("dir", suite_dir, "folder of scenario YAML files")->required();
@@ -155,6 +180,11 @@ int main(int argc, char** argv) {
       }
       seed_lists.push_back(SelectSeeds(scenarios.back()->info(), ci, seeds, seed_spec));
     }
+    std::unique_ptr<BaselineSummary> baseline;
+    if (!baseline_file.empty()) {
+      baseline = std::make_unique<BaselineSummary>(ReadBaselineSummary(baseline_file));
+      CheckBaselineIsOf(*baseline, scenarios.front()->info().kind, scenarios.front()->info().name);
+    }
     sim::GlContext gl(sim::ParseGlBackend(gl_name), 1280, 1024);  // one context for the whole process
     RunContext context;
     context.gl = &gl;
@@ -170,11 +200,19 @@ int main(int argc, char** argv) {
       options.seeds = seed_lists[i];
       options.save_frames_every = save_frames;
       options.command = command;
+      options.baseline = baseline.get();
       results.push_back(RunScenario(*scenarios[i], options, out));
-      spdlog::info("[{}] {} -> {}", name, results.back().passed ? "PASS" : "FAIL", out.string());
+      const ScenarioSummary& r = results.back();
+      spdlog::info("[{}] {} -> {}", name, Good(r) ? "PASS" : "FAIL", out.string());
+      if (r.flaky && *r.flaky) {
+        std::string names;
+        for (const auto& c : r.flaky_criteria) names += (names.empty() ? "" : "; ") + c;
+        spdlog::warn("[{}] flaky: the verdict of {} differs between the odd- and even-numbered seeds", name, names);
+      }
     }
     PrintTable(results);
-    const bool all = std::all_of(results.begin(), results.end(), [](const auto& s) { return s.passed; });
+    for (const auto& r : results) PrintBaseline(r);
+    const bool all = std::all_of(results.begin(), results.end(), [](const auto& s) { return Good(s); });
     return all ? 0 : 1;
   } catch (const sim::SceneError& e) {
     std::cerr << e.what() << "\n";

@@ -24,6 +24,9 @@ add_library(testbed_scenario_core STATIC
   src/scenario_runner.cc
   src/stated_calibration.cc
   src/lockstep.cc
+  src/statistics.cc
+  src/metric_intervals.cc
+  src/baseline.cc
   ${revision_cc}
 )
 add_dependencies(testbed_scenario_core testbed_build_revision)

@@ -20,6 +20,7 @@ endfunction()
 testbed_scenario_test(core scenario_core_test testbed::scenario_core)
 testbed_scenario_test(core result_files_test testbed::scenario_core testbed::reporting)
 testbed_scenario_test(core stated_calibration_test testbed::scenario_core)
+testbed_scenario_test(core statistics_test testbed::scenario_core)
 
 foreach(name config_test scoring_test runner_test report_page_test)
   testbed_scenario_test(furniture ${name} testbed::furniture)

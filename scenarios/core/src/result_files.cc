@@ -96,17 +96,49 @@ json SummaryToJson(const ScenarioSummary& summary) {
                         {"value", NumberOrNull(c.value)},
                         {"passed", c.passed},
                         {"reference", c.reference}});
+    if (c.confidence > 0.0) {
+      criteria.back()["confidence"] = c.confidence;
+      criteria.back()["bound"] = NumberOrNull(c.bound);
+    }
   }
-  return {{"kind", summary.kind},
-          {"scenario", summary.scenario_name},
-          {"scenario_file", summary.scenario_file},
-          {"seeds", summary.seeds},
-          {"metrics", MetricsJson(summary.metrics)},
-          {"criteria", criteria},
-          {"passed", summary.passed},
-          {"wall_s", NumberOrNull(summary.wall_s)},
-          {"revision", summary.revision},
-          {"command", summary.command}};
+  json intervals = json::object();
+  for (const auto& [name, m] : summary.intervals) {
+    json& i = intervals[name];
+    i = {{"method", m.method},
+         {"confidence", m.confidence},
+         {"low", NumberOrNull(m.low)},
+         {"high", NumberOrNull(m.high)},
+         {"n", m.n},
+         {"mean", NumberOrNull(m.mean)},
+         {"sd", NumberOrNull(m.sd)}};
+    if (m.method == "wilson") i["successes"] = m.successes;
+  }
+  json j = {{"kind", summary.kind},
+            {"scenario", summary.scenario_name},
+            {"scenario_file", summary.scenario_file},
+            {"seeds", summary.seeds},
+            {"metrics", MetricsJson(summary.metrics)},
+            {"criteria", criteria},
+            {"passed", summary.passed},
+            {"wall_s", NumberOrNull(summary.wall_s)},
+            {"revision", summary.revision},
+            {"command", summary.command},
+            {"intervals", intervals},
+            {"flaky", summary.flaky ? json(*summary.flaky) : json(nullptr)},
+            {"flaky_criteria", summary.flaky_criteria}};
+  if (summary.baseline) {
+    json metrics = json::object();
+    for (const auto& [name, v] : summary.baseline->metrics) {
+      metrics[name] = {{"verdict", v.verdict},
+                       {"p_value", NumberOrNull(v.p_value)},
+                       {"baseline_value", NumberOrNull(v.baseline_value)},
+                       {"value", NumberOrNull(v.value)}};
+    }
+    j["baseline"] = {{"file", summary.baseline->file},
+                     {"metrics", metrics},
+                     {"regressions", summary.baseline->Regressions()}};
+  }
+  return j;
 }
 
 void WriteSummaryJson(const std::string& path, const ScenarioSummary& summary) {
@@ -117,8 +149,10 @@ void WriteJUnit(const std::string& path, const ScenarioSummary& summary, const s
   const auto failed_criteria =
       std::count_if(summary.criteria.begin(), summary.criteria.end(), [](const Criterion& c) { return !c.passed; });
   const auto failed_runs = std::count_if(runs.begin(), runs.end(), [](const RunRecord& r) { return !r.completed; });
-  const std::string tests = std::to_string(summary.criteria.size() + runs.size());
-  const std::string failures = std::to_string(failed_criteria + failed_runs);
+  const std::vector<std::string> regressions =
+      summary.baseline ? summary.baseline->Regressions() : std::vector<std::string>{};
+  const std::string tests = std::to_string(summary.criteria.size() + runs.size() + regressions.size());
+  const std::string failures = std::to_string(failed_criteria + failed_runs + regressions.size());
   const std::string suite = EscapeXml(summary.scenario_name);
   const std::string time = FormatSeconds(summary.wall_s);
 
@@ -156,12 +190,33 @@ void WriteJUnit(const std::string& path, const ScenarioSummary& summary, const s
       x += "/>\n";
       continue;
     }
-    const std::string message =
-        FormatSignificant(c.value, 6) + " " + c.op + " " + FormatSignificant(c.threshold, 6) + " failed";
-    std::string body = "metric " + c.metric + " = " + FormatSignificant(c.value, 9) + ", required " + c.op + " " +
-                       FormatSignificant(c.threshold, 9);
+    std::string message, body;
+    if (c.confidence > 0.0) {
+      const std::string side = c.op == "<=" ? "high" : "low";
+      const std::string level = FormatSignificant(100.0 * c.confidence, 6) + "% interval";
+      message = FormatSignificant(c.bound, 6) + " (" + level + " " + side + ") " + c.op + " " +
+                FormatSignificant(c.threshold, 6) + " failed";
+      body = "metric " + c.metric + " = " + FormatSignificant(c.value, 9) + ", its " + level + " " + side + " bound " +
+             FormatSignificant(c.bound, 9) + ", required " + c.op + " " + FormatSignificant(c.threshold, 9);
+    } else {
+      message = FormatSignificant(c.value, 6) + " " + c.op + " " + FormatSignificant(c.threshold, 6) + " failed";
+      body = "metric " + c.metric + " = " + FormatSignificant(c.value, 9) + ", required " + c.op + " " +
+             FormatSignificant(c.threshold, 9);
+    }
     if (!c.reference.empty()) body += " (" + c.reference + ")";
     x += ">\n      <failure message=\"" + EscapeXml(message) + "\" type=\"CriterionFailed\">" + EscapeXml(body) +
+         "</failure>\n    </testcase>\n";
+  }
+  for (const std::string& metric : regressions) {
+    const BaselineVerdict& v = summary.baseline->metrics.at(metric);
+    x += "    <testcase classname=\"" + suite + "\" name=\"" + EscapeXml("regression: " + metric) + "\" time=\"0.000\">\n";
+    const std::string message = metric + " " + FormatSignificant(v.value, 6) + " vs baseline " +
+                                FormatSignificant(v.baseline_value, 6) + ": worse (p = " + FormatSignificant(v.p_value, 3) + ")";
+    const std::string body = "metric " + metric + " = " + FormatSignificant(v.value, 9) + ", baseline " +
+                             FormatSignificant(v.baseline_value, 9) + " (" + summary.baseline->file +
+                             "): a significant change (two-sided p = " + FormatSignificant(v.p_value, 3) +
+                             " < 0.05) against the direction of its criterion";
+    x += "      <failure message=\"" + EscapeXml(message) + "\" type=\"Regression\">" + EscapeXml(body) +
          "</failure>\n    </testcase>\n";
   }
   x += "  </testsuite>\n</testsuites>\n";

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "scenarios/core/metric_intervals.h"
 #include "scenarios/core/result_files.h"
 #include "scenarios/core/scenario_error.h"
 
@@ -36,6 +37,66 @@ int ParseSeed(const std::string& file, const std::string& text) {
     throw ScenarioError(file, "--seed", "'" + text + "' is not a seed number >= 1 (expected K, K-L or a list K,M-N)");
   }
   return v;
+}
+
+// What a set of seeds pools to, made the same way for the whole run and for the flakiness check's halves: the
+// catalogue's pooling, then the system's PoolSeeds on the completed ones, runs_completed, the intervals, and the
+// criteria (plus runs_completed >= 1) on them.
+struct PooledVerdict {
+  std::map<std::string, double> metrics;
+  std::map<std::string, MetricInterval> intervals;
+  std::vector<Criterion> criteria;
+  bool passed = false;
+};
+
+PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const SeedResult*>& seeds) {
+  std::vector<const SeedResult*> completed;
+  std::vector<const RunRecord*> records;
+  for (const SeedResult* r : seeds) {
+    records.push_back(&r->record);
+    if (r->record.completed) completed.push_back(r);
+  }
+  PooledVerdict v;
+  v.metrics = scenario.metrics().PoolSeedMetrics(records);
+  for (const auto& [k, x] : scenario.PoolSeeds(completed)) v.metrics[k] = x;
+  v.metrics["runs_completed"] = seeds.empty() ? 0.0 : static_cast<double>(completed.size()) / seeds.size();
+  const std::map<std::string, MetricSample> samples = CollectMetricSamples(scenario.metrics(), records);
+  v.intervals = SampleIntervals(samples);
+  // A criterion's own confidence may differ from the summary's 95 %: its interval is made at that level.
+  const IntervalSource intervals = [&](const std::string& metric, double confidence) -> std::optional<Interval> {
+    const auto it = samples.find(metric);
+    if (it == samples.end()) return std::nullopt;
+    const std::optional<MetricInterval> m = SampleInterval(metric, it->second, confidence);
+    if (!m) return std::nullopt;
+    return Interval{m->low, m->high};
+  };
+  std::vector<CriterionConfig> criteria = scenario.info().criteria;
+  criteria.push_back(RunsCompletedCriterion());
+  v.criteria = EvaluateCriteria(criteria, v.metrics, intervals);
+  v.passed = std::all_of(v.criteria.begin(), v.criteria.end(), [](const Criterion& c) { return c.passed; });
+  return v;
+}
+
+// Flaky: a criterion whose verdict on the odd-numbered seeds, the even-numbered seeds and the whole run is not the
+// same. Checked with at least 4 completed seeds and a completed seed in each half.
+void CheckFlaky(const Scenario& scenario, const std::vector<const SeedResult*>& all, ScenarioSummary* summary) {
+  std::vector<const SeedResult*> halves[2];
+  int completed[2] = {0, 0};
+  for (const SeedResult* r : all) {
+    const int h = r->record.seed % 2;
+    halves[h].push_back(r);
+    if (r->record.completed) ++completed[h];
+  }
+  if (completed[0] + completed[1] < 4 || completed[0] == 0 || completed[1] == 0) return;
+  const PooledVerdict odd = PoolAndJudge(scenario, halves[1]), even = PoolAndJudge(scenario, halves[0]);
+  summary->flaky = false;
+  for (size_t i = 0; i < summary->criteria.size(); ++i) {
+    const bool full = summary->criteria[i].passed;
+    if (odd.criteria[i].passed != full || even.criteria[i].passed != full) {
+      summary->flaky = true;
+      summary->flaky_criteria.push_back(summary->criteria[i].name);
+    }
+  }
 }
 
 }  // namespace
@@ -109,14 +170,11 @@ ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const
     results.push_back(std::move(r));
   }
 
-  std::vector<const SeedResult*> all, completed;
-  std::vector<const RunRecord*> records;
+  std::vector<const SeedResult*> all;
   std::vector<RunRecord> runs;
   for (const auto& r : results) {
     all.push_back(r.get());
-    records.push_back(&r->record);
     runs.push_back(r->record);
-    if (r->record.completed) completed.push_back(r.get());
   }
   ScenarioSummary summary;
   summary.kind = info.kind;
@@ -125,13 +183,13 @@ ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const
   summary.seeds = options.seeds;
   summary.revision = BuildRevision();
   summary.command = options.command;
-  summary.metrics = scenario.metrics().PoolSeedMetrics(records);
-  for (const auto& [k, v] : scenario.PoolSeeds(completed)) summary.metrics[k] = v;
-  summary.metrics["runs_completed"] = runs.empty() ? 0.0 : static_cast<double>(completed.size()) / runs.size();
-  std::vector<CriterionConfig> criteria = info.criteria;
-  criteria.push_back(RunsCompletedCriterion());
-  summary.criteria = EvaluateCriteria(criteria, summary.metrics);
-  summary.passed = std::all_of(summary.criteria.begin(), summary.criteria.end(), [](const Criterion& c) { return c.passed; });
+  PooledVerdict verdict = PoolAndJudge(scenario, all);
+  summary.metrics = std::move(verdict.metrics);
+  summary.intervals = std::move(verdict.intervals);
+  summary.criteria = std::move(verdict.criteria);
+  summary.passed = verdict.passed;
+  CheckFlaky(scenario, all, &summary);
+  if (options.baseline) summary.baseline = CompareWithBaseline(*options.baseline, summary);
   summary.wall_s = SecondsSince(start);
   scenario.WriteReport(summary, all, out);
   WriteJUnit(out.Path("junit.xml").string(), summary, runs);

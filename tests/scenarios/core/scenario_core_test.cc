@@ -14,11 +14,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/core/baseline.h"
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/metric_catalogue.h"
 #include "scenarios/core/output_dir.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/scenario_runner.h"
+#include "scenarios/core/statistics.h"
 #include "scenarios/core/system_registry.h"
 #include "test_support/scenario_output_files.h"
 
@@ -67,7 +69,9 @@ class FakeScenario : public Scenario {
     auto r = std::make_unique<FakeSeed>();
     r->record.completed = seed.seed != fail_on;
     if (!r->record.completed) r->record.failure_reason = "physics instability";
-    r->record.metrics = {{"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", 1.0}};
+    const bool success = success_on_odd_only ? seed.seed % 2 == 1 : seed.seed > success_from;
+    r->record.metrics = {
+        {"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", success ? 1.0 : 0.0}};
     r->payload = seed.seed;
     // What a system writes per seed lands in the staging folder first.
     std::ofstream(seed.staging / ("seed" + std::to_string(seed.seed) + ".txt")) << seed.seed;
@@ -85,8 +89,12 @@ class FakeScenario : public Scenario {
     out.WriteFile("report.html", "<p>" + summary.scenario_name + "</p>");
   }
 
+  ScenarioInfo& mutable_info() { return info_; }
+
   bool prepared = false;
   int throw_on = -1, fail_on = -1;
+  bool success_on_odd_only = false;  // else seeds above success_from succeed
+  int success_from = 0;
   std::vector<int> ran, frames_every;
   mutable size_t pooled_seeds = 0, reported_seeds = 0;
 
@@ -216,6 +224,102 @@ TEST(RunScenario, ASubsetOfSeedsGivesTheSameSeedNumbersAsTheFullRun) {
   const auto alone = nlohmann::json::parse(Lines(ReadFile((one_dir / "runs.jsonl").string()))[0]);
   EXPECT_EQ(three.at("seed"), 3);
   EXPECT_EQ(three.at("metrics"), alone.at("metrics"));
+}
+
+TEST(RunScenario, RatesAndMeansGetIntervalsInSummaryJson) {
+  FakeScenario s;
+  s.success_from = 1;  // seed 1 fails its success
+  const fs::path out = Scratch("intervals");
+  RunOptions options;
+  options.seeds = {1, 2, 3};
+  const ScenarioSummary summary = RunScenario(s, options, out);
+  EXPECT_FALSE(summary.flaky.has_value());  // 3 seeds: not checked
+  const auto j = nlohmann::json::parse(ReadFile((out / "summary.json").string()));
+  const auto& rate = j.at("intervals").at("success_rate");
+  EXPECT_EQ(rate.at("method"), "wilson");
+  EXPECT_EQ(rate.at("n"), 3);
+  EXPECT_EQ(rate.at("successes"), 2);
+  EXPECT_NEAR(rate.at("mean").get<double>(), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(rate.at("low").get<double>(), WilsonInterval(2, 3, 0.95).low, 1e-12);
+  const auto& mean = j.at("intervals").at("score_mean");
+  EXPECT_EQ(mean.at("method"), "bootstrap");
+  EXPECT_NEAR(mean.at("mean").get<double>(), 0.2, 1e-12);
+  EXPECT_NEAR(mean.at("sd").get<double>(), 0.1, 1e-12);
+  EXPECT_LE(mean.at("low").get<double>(), 0.2);
+  EXPECT_GE(mean.at("high").get<double>(), 0.2);
+  EXPECT_EQ(j.at("intervals").at("runs_completed").at("successes"), 3);
+  EXPECT_FALSE(j.at("intervals").contains("score_max"));
+  EXPECT_FALSE(j.at("intervals").contains("payload_sum"));
+  EXPECT_TRUE(j.at("flaky").is_null());
+  EXPECT_FALSE(j.contains("baseline"));
+  for (const char* key : {"kind", "scenario", "scenario_file", "seeds", "metrics", "criteria", "passed", "wall_s",
+                          "revision", "command"}) {
+    EXPECT_TRUE(j.contains(key)) << key;  // every key of before
+  }
+}
+
+TEST(RunScenario, ACriterionThatHoldsOnOneHalfOfTheSeedsOnlyIsFlaky) {
+  FakeScenario s;
+  s.success_on_odd_only = true;  // rate 0.5 over 1..4: odd half 1, even half 0
+  s.mutable_info().criteria = {{"success_rate", ">=", 0.5, ""}, {"score_mean", ">=", 0.1, ""}};
+  RunOptions options;
+  options.seeds = {1, 2, 3, 4};
+  const fs::path flaky_dir = Scratch("flaky");
+  const ScenarioSummary flaky = RunScenario(s, options, flaky_dir);
+  EXPECT_TRUE(flaky.passed);
+  ASSERT_TRUE(flaky.flaky.has_value());
+  EXPECT_TRUE(*flaky.flaky);
+  EXPECT_EQ(flaky.flaky_criteria, (std::vector<std::string>{"success_rate >= 0.5"}));
+  const auto j = nlohmann::json::parse(ReadFile((flaky_dir / "summary.json").string()));
+  EXPECT_EQ(j.at("flaky"), true);
+  EXPECT_EQ(j.at("flaky_criteria"), nlohmann::json::array({"success_rate >= 0.5"}));
+
+  FakeScenario steady;
+  steady.mutable_info().criteria = {{"success_rate", ">=", 0.5, ""}};
+  const ScenarioSummary ok = RunScenario(steady, options, Scratch("steady"));
+  ASSERT_TRUE(ok.flaky.has_value());
+  EXPECT_FALSE(*ok.flaky);
+  EXPECT_TRUE(ok.flaky_criteria.empty());
+  // Only even seeds: the odd half is empty, nothing to compare.
+  options.seeds = {2, 4, 6, 8};
+  EXPECT_FALSE(RunScenario(steady, options, Scratch("even_only")).flaky.has_value());
+}
+
+TEST(RunScenario, ARunAgainstItsOwnSummaryIsUnchangedAndARegressionFailsJUnit) {
+  RunOptions options;
+  for (int k = 1; k <= 10; ++k) options.seeds.push_back(k);
+  FakeScenario first;
+  first.mutable_info().criteria = {{"success_rate", ">=", 0.1, ""}};
+  const fs::path base_dir = Scratch("baseline_first");
+  RunScenario(first, options, base_dir);
+  const BaselineSummary baseline = ReadBaselineSummary((base_dir / "summary.json").string());
+  EXPECT_NO_THROW(CheckBaselineIsOf(baseline, "fake", "fake/scenario"));
+
+  FakeScenario again;
+  again.mutable_info().criteria = first.info().criteria;
+  options.baseline = &baseline;
+  const fs::path again_dir = Scratch("baseline_again");
+  const ScenarioSummary same = RunScenario(again, options, again_dir);
+  ASSERT_TRUE(same.baseline.has_value());
+  EXPECT_FALSE(same.baseline->metrics.empty());
+  for (const auto& [name, v] : same.baseline->metrics) {
+    EXPECT_EQ(v.verdict, "unchanged") << name;
+    EXPECT_EQ(v.p_value, 1.0) << name;
+  }
+  const auto j = nlohmann::json::parse(ReadFile((again_dir / "summary.json").string()));
+  EXPECT_EQ(j.at("baseline").at("file"), (base_dir / "summary.json").string());
+  EXPECT_EQ(j.at("baseline").at("metrics").at("success_rate").at("verdict"), "unchanged");
+
+  FakeScenario worse;
+  worse.mutable_info().criteria = first.info().criteria;
+  worse.success_from = 8;  // 2 of 10
+  const fs::path worse_dir = Scratch("baseline_worse");
+  const ScenarioSummary regressed = RunScenario(worse, options, worse_dir);
+  EXPECT_TRUE(regressed.passed);  // the criterion still holds (0.2 >= 0.1): the regression alone fails it
+  EXPECT_EQ(regressed.baseline->Regressions(), (std::vector<std::string>{"success_rate"}));
+  const std::string junit = ReadFile((worse_dir / "junit.xml").string());
+  EXPECT_NE(junit.find("name=\"regression: success_rate\""), std::string::npos) << junit;
+  EXPECT_NE(junit.find("failures=\"1\""), std::string::npos) << junit;
 }
 
 TEST(OutputDir, NothingUnderTheFinalNameUntilCommit) {

@@ -22,14 +22,18 @@ RunRecord RunRecordFromJson(const nlohmann::json& j);
 void AppendRunJsonl(const std::string& path, const RunRecord& run);
 
 // {"kind", "scenario", "scenario_file", "seeds", "metrics": {name: number},
-//  "criteria": [{"name", "metric", "op", "threshold", "value", "passed", "reference"}], "passed", "wall_s",
-//  "revision", "command"}.
+//  "criteria": [{"name", "metric", "op", "threshold", "value", "passed", "reference"[, "confidence", "bound"]}],
+//  "passed", "wall_s", "revision", "command",
+//  "intervals": {name: {"method", "confidence", "low", "high", "n", "mean", "sd"[, "successes"]}},
+//  "flaky": bool or null (not checked), "flaky_criteria": [name],
+//  ["baseline": {"file", "metrics": {name: {"verdict", "p_value", "baseline_value", "value"}}, "regressions": [name]}]}.
 nlohmann::json SummaryToJson(const ScenarioSummary& summary);
 void WriteSummaryJson(const std::string& path, const ScenarioSummary& summary);
 
 // One <testsuite name=scenario_name>: a <testcase> per criterion (a <failure> when it did not pass, time 0: a
 // check costs nothing) and a <testcase name="seed_N"> per seed with its wall time (a <failure> when the seed
-// did not complete). Suite time is the scenario's wall time.
+// did not complete), and with a baseline a failing <testcase name="regression: <metric>"> per metric significantly
+// worse than the baseline. Suite time is the scenario's wall time.
 void WriteJUnit(const std::string& path, const ScenarioSummary& summary, const std::vector<RunRecord>& runs);
 
 }  // namespace scenarios

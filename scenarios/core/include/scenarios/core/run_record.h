@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,41 @@ struct RunRecord {
   std::vector<StageTiming> timings;
 };
 
+// A pooled metric's confidence interval over seeds, with the sample it summarises (what a comparison with a baseline
+// needs): core/metric_intervals.h makes them, summary.json carries them.
+struct MetricInterval {
+  std::string method;       // "wilson": a rate whose seeds are 0 or 1; "bootstrap": percentile bootstrap of the mean
+  double confidence = 0.95;
+  double low = 0.0;
+  double high = 0.0;
+  int n = 0;                // seeds in the sample
+  double mean = 0.0;        // the sample's mean (the pooled value)
+  double sd = 0.0;          // sample standard deviation (n - 1); NaN for n < 2
+  int successes = -1;       // seeds that scored 1 ("wilson" only; -1 otherwise)
+};
+
+// One metric compared with a baseline run (core/baseline.h).
+struct BaselineVerdict {
+  std::string verdict;  // "better", "worse" (significant, in the criterion's direction), "changed" (significant, no
+                        // criterion gives a direction) or "unchanged"
+  double p_value = 1.0;  // two-sided: Fisher's exact test for two Wilson rates, Welch's t-test otherwise
+  double baseline_value = 0.0;
+  double value = 0.0;
+};
+
+struct BaselineComparison {
+  std::string file;  // the baseline summary.json
+  std::map<std::string, BaselineVerdict> metrics;
+  // Metrics significantly worse than the baseline: each fails the run (a junit testcase "regression: <metric>").
+  std::vector<std::string> Regressions() const {
+    std::vector<std::string> out;
+    for (const auto& [name, v] : metrics) {
+      if (v.verdict == "worse") out.push_back(name);
+    }
+    return out;
+  }
+};
+
 struct ScenarioSummary {
   std::string kind;           // the system, e.g. "furniture"
   std::string scenario_name;  // e.g. "furniture/two_chairs_swap"
@@ -42,6 +78,13 @@ struct ScenarioSummary {
   double wall_s = 0.0;
   std::string revision;  // the build's git revision ("<hash>", "<hash>-dirty" or "unknown")
   std::string command;   // the exact command line that produced it
+  // Intervals of the rate and mean metrics (not of wall-clock ones), at 95 %.
+  std::map<std::string, MetricInterval> intervals;
+  std::optional<BaselineComparison> baseline;  // with --baseline
+  // Whether a criterion's verdict differs between the odd- and the even-numbered seeds or from the whole run;
+  // nullopt when not checked (fewer than 4 completed seeds, or a half without a completed seed).
+  std::optional<bool> flaky;
+  std::vector<std::string> flaky_criteria;  // their names
 };
 
 }  // namespace scenarios

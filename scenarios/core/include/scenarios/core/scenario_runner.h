@@ -1,7 +1,8 @@
 // The fixed seed loop every scenario runs through (no system edits it): for each selected seed, run it,
 // append its record to runs.jsonl and log a progress line; then pool the seeds by the catalogue and the
-// system's PoolSeeds, evaluate the criteria (plus runs_completed >= 1), and write summary.json, junit.xml and
-// the system's report into DIR.partial, renamed to DIR at the end. Sequential today; every seed is
+// system's PoolSeeds, make the rates' and means' intervals, evaluate the criteria (plus runs_completed >= 1), check
+// them for flakiness on the odd and even seeds, compare with a baseline if given, and write summary.json, junit.xml
+// and the system's report into DIR.partial, renamed to DIR at the end. Sequential today; every seed is
 // independent, so a later change can hand seeds to other processes and merge their records.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scenarios/core/baseline.h"
 #include "scenarios/core/scenario_system.h"
 
 namespace scenarios {
@@ -17,6 +19,7 @@ struct RunOptions {
   std::vector<int> seeds;     // which seeds, in this order (SelectSeeds)
   int save_frames_every = 0;  // frames of the first seed run
   std::string command;        // the exact command line, for summary.json
+  const BaselineSummary* baseline = nullptr;  // compare with it (CheckBaselineIsOf first: a mismatch is bad input)
 };
 
 // The seeds to run: `seed_spec` ("K", "K-L", "K,M,N" or a mix: "1-3,7") if given, else 1..count if count > 0,

@@ -179,7 +179,8 @@ class ScenarioFile {
   ScenarioHead head_;
 };
 
-// The pass criteria list, shared by every scenario kind: metric, "<=" or ">=", threshold, reference.
+// The pass criteria list, shared by every scenario kind: metric, "<=" or ">=", threshold, reference, and optionally
+// confidence (in (0.5, 1); which metrics may have one is CheckCriteriaMetrics' check, against the catalogue).
 inline std::vector<CriterionConfig> ReadCriteria(Fields& f, const std::string& key) {
   if (!f.Has(key)) f.Fail(f.Path(key), "required field missing: a scenario without pass criteria checks nothing");
   const YAML::Node crit = f.Node(key);
@@ -187,13 +188,19 @@ inline std::vector<CriterionConfig> ReadCriteria(Fields& f, const std::string& k
   std::vector<CriterionConfig> out;
   for (size_t i = 0; i < crit.size(); ++i) {
     const std::string p = f.Path(key) + "[" + std::to_string(i) + "]";
-    Fields k(f.file(), p, crit[i], {"metric", "op", "threshold", "reference"});
+    Fields k(f.file(), p, crit[i], {"metric", "op", "threshold", "reference", "confidence"});
     CriterionConfig cc;
     cc.metric = k.Required<std::string>("metric");
     cc.op = k.Required<std::string>("op");
     if (cc.op != "<=" && cc.op != ">=") k.Fail(p + ".op", "expected \"<=\" or \">=\", got \"" + cc.op + "\"");
     cc.threshold = k.Required<double>("threshold");
     k.Optional("reference", &cc.reference);
+    if (k.Has("confidence")) {
+      cc.confidence = k.Required<double>("confidence");
+      if (!(cc.confidence > 0.5 && cc.confidence < 1.0)) {
+        k.Fail(p + ".confidence", "must be a confidence level in (0.5, 1), e.g. 0.95, got " + std::to_string(cc.confidence));
+      }
+    }
     out.push_back(cc);
   }
   return out;
