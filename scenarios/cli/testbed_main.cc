@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
       if (r.flaky && *r.flaky) {
         std::string names;
         for (const auto& c : r.flaky_criteria) names += (names.empty() ? "" : "; ") + c;
-        spdlog::warn("[{}] flaky: the verdict of {} differs between the odd- and even-numbered seeds", name, names);
+        spdlog::warn("[{}] flaky: {} (the odd- and even-numbered seeds or the whole run disagree)", name, names);
       }
     }
     PrintTable(results);

@@ -51,6 +51,11 @@ add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
+# --baseline end to end: a tiny furniture run against its own summary (all unchanged) and against a better one.
+add_test(NAME scenarios.cli_baseline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_baseline_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_baseline_scratch)
+
 # Blinding aimm/nav_dock's torso camera makes it fail: the avoidance the regression test sees is the camera's.
 add_test(NAME scenario.mobile_manipulator.nav_dock_blind_camera
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mobile_manipulator/nav_dock_blind_camera_test.sh $<TARGET_FILE:testbed>

@@ -126,6 +126,26 @@ expect_bad_input unknown_flag "" "--bogus" run "$valid" --bogus
 expect_bad_input malformed_seed "$valid" "--seed" run "$valid" --seed 2-x
 expect_bad_input seed_and_seeds "" "--seed" run "$valid" --seed 2 --seeds 3
 
+# --baseline: a file that does not exist, one that is not JSON, a summary without intervals, and a summary of another
+# scenario (all checked before anything runs).
+expect_bad_input baseline_missing "$scratch/no_such_summary.json" "file" run "$valid" --baseline "$scratch/no_such_summary.json"
+printf '{"kind": "furniture", "scenario": ' >"$scratch/baseline_not_json.json"
+expect_bad_input baseline_not_json "$scratch/baseline_not_json.json" "file" run "$valid" --baseline "$scratch/baseline_not_json.json"
+printf '{"kind": "furniture", "scenario": "test/cli_bad_input", "metrics": {}}\n' >"$scratch/baseline_no_intervals.json"
+expect_bad_input baseline_no_intervals "$scratch/baseline_no_intervals.json" "intervals" \
+  run "$valid" --baseline "$scratch/baseline_no_intervals.json"
+printf '{"kind": "furniture", "scenario": "furniture/two_chairs_swap", "intervals": {}}\n' >"$scratch/baseline_other.json"
+expect_bad_input baseline_other_scenario "$scratch/baseline_other.json" "scenario" \
+  run "$valid" --baseline "$scratch/baseline_other.json"
+
+# A criterion with a confidence on a metric without an interval (a max over seeds), and a confidence out of range.
+bad_conf="$scratch/confidence_on_max.yaml"
+valid_scenario "$scene" | sed 's/  - {metric: success_rate, op: ">=", threshold: 0.9}/  - {metric: success_rate, op: ">=", threshold: 0.9}\n  - {metric: ate_max_x_m, op: "<=", threshold: 0.1, confidence: 0.95}/' >"$bad_conf"
+expect_bad_input confidence_on_max "$bad_conf" "criteria[1].confidence" run "$bad_conf"
+bad_conf="$scratch/confidence_range.yaml"
+valid_scenario "$scene" | sed 's/threshold: 0.9}/threshold: 0.9, confidence: 95}/' >"$bad_conf"
+expect_bad_input confidence_range "$bad_conf" "criteria[0].confidence" run "$bad_conf"
+
 # A calibration error in the wrong unit (the file says mm).
 bad_cal="$scratch/calibration_unit.yaml"
 valid_scenario "$scene" | sed 's/^control: /calibration: {translation_error_m: 0.005}\ncontrol: /' >"$bad_cal"

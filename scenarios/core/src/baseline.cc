@@ -71,7 +71,10 @@ BaselineSummary ReadBaselineSummary(const std::string& file) {
   b.file = file;
   b.kind = String(file, j, "", "kind");
   b.scenario = String(file, j, "", "scenario");
-  const json& intervals = Member(file, j, "", "intervals");
+  if (!j.contains("intervals")) {
+    throw ScenarioError(file, "intervals", "missing: not a summary.json of this testbed, or one written before intervals");
+  }
+  const json& intervals = j.at("intervals");
   if (!intervals.is_object()) throw ScenarioError(file, "intervals", "expected an object (metric -> interval)");
   for (const auto& [name, v] : intervals.items()) {
     const std::string p = "intervals." + name + ".";

@@ -32,7 +32,7 @@ std::vector<Criterion> EvaluateCriteria(const std::vector<CriterionConfig>& crit
     // The number compared: the pooled value, or with a confidence the bound on the side the threshold guards.
     double compared = k.value;
     if (c.confidence > 0.0) {
-      const std::optional<Interval> interval = intervals ? intervals(c.metric, c.confidence) : std::nullopt;
+      const std::optional<ConfidenceInterval> interval = intervals ? intervals(c.metric, c.confidence) : std::nullopt;
       k.bound = !interval ? kNaN : (c.op == "<=" ? interval->high : interval->low);
       compared = k.bound;
     } else {

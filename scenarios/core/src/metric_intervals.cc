@@ -66,7 +66,7 @@ std::optional<MetricInterval> SampleInterval(const std::string& metric, const Me
   double ss = 0.0;
   for (double x : v) ss += (x - m.mean) * (x - m.mean);
   m.sd = m.n >= 2 ? std::sqrt(ss / (m.n - 1)) : std::numeric_limits<double>::quiet_NaN();
-  Interval i;
+  ConfidenceInterval i;
   if (binary) {
     m.method = "wilson";
     m.successes = ones;

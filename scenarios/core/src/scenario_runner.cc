@@ -63,12 +63,12 @@ PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const See
   const std::map<std::string, MetricSample> samples = CollectMetricSamples(scenario.metrics(), records);
   v.intervals = SampleIntervals(samples);
   // A criterion's own confidence may differ from the summary's 95 %: its interval is made at that level.
-  const IntervalSource intervals = [&](const std::string& metric, double confidence) -> std::optional<Interval> {
+  const IntervalSource intervals = [&](const std::string& metric, double confidence) -> std::optional<ConfidenceInterval> {
     const auto it = samples.find(metric);
     if (it == samples.end()) return std::nullopt;
     const std::optional<MetricInterval> m = SampleInterval(metric, it->second, confidence);
     if (!m) return std::nullopt;
-    return Interval{m->low, m->high};
+    return ConfidenceInterval{m->low, m->high};
   };
   std::vector<CriterionConfig> criteria = scenario.info().criteria;
   criteria.push_back(RunsCompletedCriterion());
@@ -78,8 +78,10 @@ PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const See
 }
 
 // Flaky: a criterion whose verdict on the odd-numbered seeds, the even-numbered seeds and the whole run is not the
-// same. Checked with at least 4 completed seeds and a completed seed in each half.
+// same. Checked with at least 4 completed seeds and a completed seed in each half. Not for scenarios whose seeds are
+// distinct cases (max_seed > 0, a dataset's): their halves measure different things, not the same thing twice.
 void CheckFlaky(const Scenario& scenario, const std::vector<const SeedResult*>& all, ScenarioSummary* summary) {
+  if (scenario.info().max_seed > 0) return;
   std::vector<const SeedResult*> halves[2];
   int completed[2] = {0, 0};
   for (const SeedResult* r : all) {

@@ -95,7 +95,7 @@ double TwoSidedZ(double confidence) {
   return NormalQuantile(1.0 - (1.0 - confidence) / 2.0);
 }
 
-Interval WilsonInterval(int successes, int n, double confidence) {
+ConfidenceInterval WilsonInterval(int successes, int n, double confidence) {
   if (n < 1 || successes < 0 || successes > n) {
     throw std::invalid_argument("WilsonInterval: need 0 <= successes <= n and n >= 1, got " +
                                 std::to_string(successes) + " of " + std::to_string(n));
@@ -109,7 +109,7 @@ Interval WilsonInterval(int successes, int n, double confidence) {
   return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
-Interval BootstrapMeanInterval(const std::vector<double>& values, double confidence, int resamples, std::uint64_t seed) {
+ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& values, double confidence, int resamples, std::uint64_t seed) {
   if (values.empty()) throw std::invalid_argument("BootstrapMeanInterval: no values");
   if (resamples < 1) throw std::invalid_argument("BootstrapMeanInterval: resamples must be >= 1");
   CheckConfidence(confidence);

@@ -44,20 +44,20 @@ TEST(Statistics, NormalQuantileMatchesTables) {
 }
 
 TEST(Statistics, WilsonIntervalTextbookValues) {
-  const Interval nine = WilsonInterval(9, 10, 0.95);
+  const ConfidenceInterval nine = WilsonInterval(9, 10, 0.95);
   EXPECT_NEAR(nine.low, 0.5958500, 1e-6);
   EXPECT_NEAR(nine.high, 0.9821238, 1e-6);
-  const Interval none = WilsonInterval(0, 10, 0.95);
+  const ConfidenceInterval none = WilsonInterval(0, 10, 0.95);
   EXPECT_EQ(none.low, 0.0);
   EXPECT_NEAR(none.high, 0.2775328, 1e-6);
-  const Interval all = WilsonInterval(10, 10, 0.95);
+  const ConfidenceInterval all = WilsonInterval(10, 10, 0.95);
   EXPECT_NEAR(all.low, 0.7224672, 1e-6);
   EXPECT_EQ(all.high, 1.0);
   // More seeds, narrower interval; higher confidence, wider.
-  const Interval ninety = WilsonInterval(90, 100, 0.95);
+  const ConfidenceInterval ninety = WilsonInterval(90, 100, 0.95);
   EXPECT_GT(ninety.low, nine.low);
   EXPECT_LT(ninety.high, nine.high);
-  const Interval wide = WilsonInterval(9, 10, 0.99);
+  const ConfidenceInterval wide = WilsonInterval(9, 10, 0.99);
   EXPECT_LT(wide.low, nine.low);
   EXPECT_THROW(WilsonInterval(11, 10, 0.95), std::invalid_argument);
   EXPECT_THROW(WilsonInterval(0, 0, 0.95), std::invalid_argument);
@@ -67,20 +67,20 @@ TEST(Statistics, BootstrapCoversTheMeanShrinksWithNAndRepeatsForASeed) {
   std::vector<double> small, large;
   for (int i = 0; i < 10; ++i) small.push_back(i % 3);        // mean 0.9
   for (int i = 0; i < 200; ++i) large.push_back(i % 3);       // mean ~1
-  const Interval a = BootstrapMeanInterval(small, 0.95, 2000, 7);
+  const ConfidenceInterval a = BootstrapMeanInterval(small, 0.95, 2000, 7);
   EXPECT_LT(a.low, 0.9);
   EXPECT_GT(a.high, 0.9);
-  const Interval b = BootstrapMeanInterval(large, 0.95, 2000, 7);
+  const ConfidenceInterval b = BootstrapMeanInterval(large, 0.95, 2000, 7);
   EXPECT_LT(b.low, 199.0 / 200.0);
   EXPECT_GT(b.high, 199.0 / 200.0);
   EXPECT_LT(b.high - b.low, 0.5 * (a.high - a.low));  // ~1/sqrt(20) as wide
-  const Interval again = BootstrapMeanInterval(small, 0.95, 2000, 7);
+  const ConfidenceInterval again = BootstrapMeanInterval(small, 0.95, 2000, 7);
   EXPECT_EQ(a.low, again.low);
   EXPECT_EQ(a.high, again.high);
   // The percentile interval of the mean of n values of sd s is close to mean +- 1.96 s / sqrt(n).
   const double sd = std::sqrt(2.0 / 3.0 * 200.0 / 199.0);
   EXPECT_NEAR(b.high - b.low, 2 * 1.96 * sd / std::sqrt(200.0), 0.03);
-  const Interval one = BootstrapMeanInterval({0.4}, 0.95);
+  const ConfidenceInterval one = BootstrapMeanInterval({0.4}, 0.95);
   EXPECT_EQ(one.low, 0.4);
   EXPECT_EQ(one.high, 0.4);
   EXPECT_THROW(BootstrapMeanInterval({}, 0.95), std::invalid_argument);
@@ -166,7 +166,7 @@ TEST(MetricIntervals, RatesGetWilsonMeansBootstrapAndTheRestNone) {
   EXPECT_EQ(rate.n, 10);
   EXPECT_EQ(rate.successes, 8);
   EXPECT_DOUBLE_EQ(rate.mean, Catalogue().PoolSeedMetrics(Pointers(runs)).at("success_rate"));
-  const Interval w = WilsonInterval(8, 10, 0.95);
+  const ConfidenceInterval w = WilsonInterval(8, 10, 0.95);
   EXPECT_EQ(rate.low, w.low);
   EXPECT_EQ(rate.high, w.high);
 
@@ -201,9 +201,9 @@ TEST(MetricIntervals, RatesGetWilsonMeansBootstrapAndTheRestNone) {
 TEST(CriteriaWithConfidence, TheIntervalNotOnlyTheMeanMustClearTheThreshold) {
   // 9 of 10 seeds: the rate 0.9 clears 0.8, Wilson's low bound 0.596 does not.
   const std::map<std::string, double> metrics = {{"success_rate", 0.9}, {"err_m", 0.02}};
-  const IntervalSource intervals = [](const std::string& metric, double confidence) -> std::optional<Interval> {
+  const IntervalSource intervals = [](const std::string& metric, double confidence) -> std::optional<ConfidenceInterval> {
     if (metric == "success_rate") return WilsonInterval(9, 10, confidence);
-    if (metric == "err_m") return Interval{0.015, 0.025};
+    if (metric == "err_m") return ConfidenceInterval{0.015, 0.025};
     return std::nullopt;
   };
   CriterionConfig plain{"success_rate", ">=", 0.8, "ref"};
@@ -242,7 +242,7 @@ TEST(CriteriaWithConfidence, JsonAndJUnitShowTheBound) {
   CriterionConfig strict{"success_rate", ">=", 0.8, ""};
   strict.confidence = 0.95;
   s.criteria = EvaluateCriteria({strict}, {{"success_rate", 0.9}},
-                                [](const std::string&, double c) { return std::optional<Interval>(WilsonInterval(9, 10, c)); });
+                                [](const std::string&, double c) { return std::optional<ConfidenceInterval>(WilsonInterval(9, 10, c)); });
   s.intervals["success_rate"] = {"wilson", 0.95, 0.59585, 0.98212, 10, 0.9, 0.316, 9};
   const nlohmann::json j = SummaryToJson(s);
   EXPECT_EQ(j.at("criteria")[0].at("confidence"), 0.95);

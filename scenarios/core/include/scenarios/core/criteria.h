@@ -45,7 +45,7 @@ struct Criterion {
 std::string CriterionName(const CriterionConfig& criterion);
 
 // A metric's interval at a confidence; nullopt when the metric has none (no values, or not a rate or mean).
-using IntervalSource = std::function<std::optional<Interval>(const std::string& metric, double confidence)>;
+using IntervalSource = std::function<std::optional<ConfidenceInterval>(const std::string& metric, double confidence)>;
 
 // Criteria with a confidence read their bound from `intervals` (none given: every such criterion fails).
 std::vector<Criterion> EvaluateCriteria(const std::vector<CriterionConfig>& criteria,

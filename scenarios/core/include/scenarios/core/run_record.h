@@ -82,7 +82,8 @@ struct ScenarioSummary {
   std::map<std::string, MetricInterval> intervals;
   std::optional<BaselineComparison> baseline;  // with --baseline
   // Whether a criterion's verdict differs between the odd- and the even-numbered seeds or from the whole run;
-  // nullopt when not checked (fewer than 4 completed seeds, or a half without a completed seed).
+  // nullopt when not checked (fewer than 4 completed seeds, a half without a completed seed, or seeds that are a
+  // dataset's distinct cases).
   std::optional<bool> flaky;
   std::vector<std::string> flaky_criteria;  // their names
 };

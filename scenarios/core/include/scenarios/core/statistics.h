@@ -9,7 +9,7 @@
 
 namespace scenarios {
 
-struct Interval {
+struct ConfidenceInterval {
   double low = 0.0;
   double high = 0.0;
 };
@@ -23,12 +23,12 @@ double TwoSidedZ(double confidence);
 // The Wilson score interval of a binomial proportion, successes of n, at `confidence` in (0, 1). Stays in [0, 1]
 // and is sensible at 0 and n successes, unlike the normal approximation. Throws std::invalid_argument for n < 1,
 // successes outside 0..n, or a confidence outside (0, 1).
-Interval WilsonInterval(int successes, int n, double confidence);
+ConfidenceInterval WilsonInterval(int successes, int n, double confidence);
 
 // The percentile bootstrap interval of the mean of `values` (at least one): `resamples` resamples with
 // replacement drawn by std::mt19937_64(seed), so the same inputs and seed give the same interval on every
 // platform. Throws std::invalid_argument for no values, resamples < 1 or a confidence outside (0, 1).
-Interval BootstrapMeanInterval(const std::vector<double>& values, double confidence, int resamples = 2000,
+ConfidenceInterval BootstrapMeanInterval(const std::vector<double>& values, double confidence, int resamples = 2000,
                                std::uint64_t seed = 1);
 
 // Fisher's exact test of the 2x2 table [[a, b], [c, d]] (rows: groups, columns: success / failure), two-sided:
