@@ -78,7 +78,7 @@ PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const See
 }
 
 // Flaky: a criterion whose verdict on the odd-numbered seeds, the even-numbered seeds and the whole run is not the
-// same. Checked with at least 4 completed seeds and a completed seed in each half. Not for scenarios whose seeds are
+// same (a half without the metric has no verdict). Checked with at least 4 completed seeds and a completed seed in each half. Not for scenarios whose seeds are
 // distinct cases (max_seed > 0, a dataset's): their halves measure different things, not the same thing twice.
 void CheckFlaky(const Scenario& scenario, const std::vector<const SeedResult*>& all, ScenarioSummary* summary) {
   if (scenario.info().max_seed > 0) return;
@@ -92,9 +92,11 @@ void CheckFlaky(const Scenario& scenario, const std::vector<const SeedResult*>& 
   if (completed[0] + completed[1] < 4 || completed[0] == 0 || completed[1] == 0) return;
   const PooledVerdict odd = PoolAndJudge(scenario, halves[1]), even = PoolAndJudge(scenario, halves[0]);
   summary->flaky = false;
+  // A half without the metric (a metric only some seeds have, e.g. far goals) gives no verdict, not a flip.
+  const auto disagrees = [](const Criterion& half, bool full) { return std::isfinite(half.value) && half.passed != full; };
   for (size_t i = 0; i < summary->criteria.size(); ++i) {
     const bool full = summary->criteria[i].passed;
-    if (odd.criteria[i].passed != full || even.criteria[i].passed != full) {
+    if (disagrees(odd.criteria[i], full) || disagrees(even.criteria[i], full)) {
       summary->flaky = true;
       summary->flaky_criteria.push_back(summary->criteria[i].name);
     }

@@ -57,6 +57,7 @@ class FakeScenario : public Scenario {
     catalogue_ = {{"score_mean", "1", Pooling::kMean, "k / 10"},
                   {"score_max", "1", Pooling::kMax, ""},
                   {"success_rate", "1", Pooling::kRate, ""},
+                  {"odd_score", "1", Pooling::kMean, "only odd seeds have it"},
                   {"payload_sum", "count", Pooling::kPooled, "sum of the seeds' payloads"}};
   }
   const ScenarioInfo& info() const override { return info_; }
@@ -72,6 +73,7 @@ class FakeScenario : public Scenario {
     const bool success = success_on_odd_only ? seed.seed % 2 == 1 : seed.seed > success_from;
     r->record.metrics = {
         {"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", success ? 1.0 : 0.0}};
+    if (seed.seed % 2 == 1) r->record.metrics["odd_score"] = 1.0;
     r->payload = seed.seed;
     // What a system writes per seed lands in the staging folder first.
     std::ofstream(seed.staging / ("seed" + std::to_string(seed.seed) + ".txt")) << seed.seed;
@@ -275,7 +277,8 @@ TEST(RunScenario, ACriterionThatHoldsOnOneHalfOfTheSeedsOnlyIsFlaky) {
   EXPECT_EQ(j.at("flaky_criteria"), nlohmann::json::array({"success_rate >= 0.5"}));
 
   FakeScenario steady;
-  steady.mutable_info().criteria = {{"success_rate", ">=", 0.5, ""}};
+  // odd_score holds on the odd half and is missing from the even one: no verdict there, not a flip.
+  steady.mutable_info().criteria = {{"success_rate", ">=", 0.5, ""}, {"odd_score", ">=", 0.5, ""}};
   const ScenarioSummary ok = RunScenario(steady, options, Scratch("steady"));
   ASSERT_TRUE(ok.flaky.has_value());
   EXPECT_FALSE(*ok.flaky);
