@@ -20,6 +20,7 @@ endfunction()
 testbed_scenario_test(core scenario_core_test testbed::scenario_core)
 testbed_scenario_test(core result_files_test testbed::scenario_core testbed::reporting)
 testbed_scenario_test(core stated_calibration_test testbed::scenario_core)
+testbed_scenario_test(core statistics_test testbed::scenario_core)
 
 foreach(name config_test scoring_test runner_test report_page_test)
   testbed_scenario_test(furniture ${name} testbed::furniture)
@@ -49,6 +50,11 @@ testbed_scenario_test(mobile_manipulator hand_eye_task_test testbed::mobile_mani
 add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+
+# --baseline end to end: a tiny furniture run against its own summary (all unchanged) and against a better one.
+add_test(NAME scenarios.cli_baseline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_baseline_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_baseline_scratch)
 
 # Blinding aimm/nav_dock's obstacle sensing (torso camera, lasers' marking) makes it fail: the avoidance is theirs.
 add_test(NAME scenario.mobile_manipulator.nav_dock_blind
