@@ -146,7 +146,7 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
       const double lateral = o.max_lateral_offset_m * (2.0 * u01(rng) - 1.0);
       const double yaw = common::WrapAngle(2.0 * M_PI * u01(rng));
       if (std::any_of(used.begin(), used.end(), [&](double u) { return std::abs(u - s) < o.min_separation_m; })) continue;
-      Eigen::Vector2d tangent;
+      Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();
       const Eigen::Vector2d centre = at(s, &tangent) + lateral * Eigen::Vector2d(-tangent.y(), tangent.x());
       MobileManipulatorSeedResult::PlacedObstacle placed;
       placed.model = inst.model;
