@@ -150,27 +150,7 @@ void MobileManipulatorRunner::PrepareNavigation(sim::GlContext& gl) {
   // The base's footprint from its geoms at rest (it stands docked after the constructor's check): the clearance to
   // unmapped obstacles is scored against it, and the torso camera ignores points inside it.
   try {
-    const sim::InstanceGeometry robot_geometry(world, c.robot);
-    const Eigen::Isometry3d X_base_body = world.SitePose(I.base_site).inverse() * world.BodyPose(world.BodyId(c.robot));
-    for (const auto& q : robot_geometry.Primitives()) {
-      Eigen::Vector3d half = q.half_size;
-      if (q.type != common::PrimitiveType::kBox) {
-        const double hz = q.half_length_m + (q.type == common::PrimitiveType::kCapsule ? q.radius_m : 0.0);
-        half = q.type == common::PrimitiveType::kSphere ? Eigen::Vector3d::Constant(q.radius_m)
-                                                        : Eigen::Vector3d(q.radius_m, q.radius_m, hz);
-      }
-      Eigen::AlignedBox3d box;
-      for (int i = 0; i < 8; ++i) {
-        const Eigen::Vector3d corner((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
-                                     (i & 4) ? half.z() : -half.z());
-        box.extend(X_base_body * q.pose * corner);
-      }
-      // The base: what reaches below 0.6 m (chassis, wheels, bumpers, lasers, the column). The arms in their rest pose
-      // reach out sideways above it (to |y| 0.94 m at 0.9-1.4 m); the model makes them visual only (contype 0).
-      if (box.min().z() > 0.6) continue;
-      I.robot_footprint.extend(box.min().head<2>());
-      I.robot_footprint.extend(box.max().head<2>());
-    }
+    I.robot_footprint = BaseFootprint(world, c.robot, I.base_site);
   } catch (const sim::SceneError& e) {
     throw ScenarioError(c.file, "robot", std::string("footprint: ") + e.what());
   }
@@ -760,13 +740,7 @@ void MobileManipulatorRunner::FinishNavigationMetrics(MobileManipulatorSeedResul
   nlohmann::json obstacles = nlohmann::json::array(), replans = nlohmann::json::array(), marked = nlohmann::json::array();
   for (const auto& o : res->obstacles) {
     nlohmann::json corners = nlohmann::json::array();
-    const Eigen::Rotation2Dd R(o.pose.yaw);
-    for (const auto& sx : {1.0, -1.0, -1.0, 1.0}) {
-      const double sy = corners.size() < 2 ? 1.0 : -1.0;
-      const Eigen::Vector2d p = Eigen::Vector2d(o.pose.x, o.pose.y) +
-                                R * (o.center + Eigen::Vector2d(sx * o.half_extents.x(), sy * o.half_extents.y()));
-      corners.push_back({p.x(), p.y()});
-    }
+    for (const auto& p : o.corners_world) corners.push_back({p.x(), p.y()});
     obstacles.push_back({{"model", o.model}, {"pose", {o.pose.x, o.pose.y, o.pose.yaw}}, {"corners", corners}});
   }
   for (const auto& path : res->replanned_paths) {
@@ -776,6 +750,9 @@ void MobileManipulatorRunner::FinishNavigationMetrics(MobileManipulatorSeedResul
   }
   for (const auto& p : res->marked_obstacle_points) marked.push_back({p.x(), p.y()});
   res->report["obstacles"] = obstacles;
+  nlohmann::json route = nlohmann::json::array();
+  for (const auto& p : res->obstacle_route) route.push_back({p.x(), p.y()});
+  res->report["obstacle_route"] = route;
   res->report["replanned_paths"] = replans;
   res->report["marked_obstacle_points"] = marked;
   for (const char* k : {"nav_time_s", "nav_path_length_m", "localisation_error_mean_m", "localisation_error_max_m",

@@ -43,6 +43,10 @@ inline PlanarPose Relative(const PlanarPose& frame, const PlanarPose& p) {
   return {c * dx + s * dy, -s * dx + c * dy, common::AngleDiff(p.yaw, frame.yaw)};
 }
 
+// The base's footprint in its frame from the robot's primitives as they stand: those reaching below 0.6 m (the arms
+// above are left out). Throws sim::SceneError for a geom without ground-truth geometry. (unmapped_obstacles.cc)
+Eigen::AlignedBox2d BaseFootprint(const sim::World& world, const std::string& robot, int base_site);
+
 }  // namespace detail_mm
 using namespace detail_mm;
 

@@ -93,6 +93,32 @@ std::vector<std::pair<int, int>> CellsUnder(const common::OccupancyGrid& grid, c
 
 }  // namespace
 
+Eigen::AlignedBox2d detail_mm::BaseFootprint(const sim::World& world, const std::string& robot, int base_site) {
+  const sim::InstanceGeometry geometry(world, robot);
+  const Eigen::Isometry3d X_base_body = world.SitePose(base_site).inverse() * world.BodyPose(world.BodyId(robot));
+  Eigen::AlignedBox2d footprint;
+  for (const auto& q : geometry.Primitives()) {
+    Eigen::Vector3d half = q.half_size;
+    if (q.type != common::PrimitiveType::kBox) {
+      const double hz = q.half_length_m + (q.type == common::PrimitiveType::kCapsule ? q.radius_m : 0.0);
+      half = q.type == common::PrimitiveType::kSphere ? Eigen::Vector3d::Constant(q.radius_m)
+                                                      : Eigen::Vector3d(q.radius_m, q.radius_m, hz);
+    }
+    Eigen::AlignedBox3d box;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d corner((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                   (i & 4) ? half.z() : -half.z());
+      box.extend(X_base_body * q.pose * corner);
+    }
+    // The base: what reaches below 0.6 m (chassis, wheels, bumpers, lasers, the column). The arms in their rest pose
+    // reach out sideways above it (to |y| 0.94 m at 0.9-1.4 m); the model makes them visual only (contype 0).
+    if (box.min().z() > 0.6) continue;
+    footprint.extend(box.min().head<2>());
+    footprint.extend(box.max().head<2>());
+  }
+  return footprint;
+}
+
 void MobileManipulatorRunner::ParkObstacles() {
   auto& I = *impl_;
   for (size_t i = 0; i < I.obstacle_instances.size(); ++i) {
@@ -112,10 +138,12 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
   auto& I = *impl_;
   ParkObstacles();
   res->obstacles.clear();
+  res->obstacle_route.clear();
   if (o.per_seed == 0) return;
   const control::DijkstraPlanner planner(n.planner);
   const control::PlanResult route = planner.Plan(I.costmap, {start.x, start.y}, {goal.x, goal.y});
   if (!route.ok()) return;  // the navigation finds and reports the same
+  res->obstacle_route = route.path;
   std::vector<double> arc{0.0};
   for (size_t i = 1; i < route.path.size(); ++i) arc.push_back(arc.back() + (route.path[i] - route.path[i - 1]).norm());
   const double length = arc.back();
@@ -146,8 +174,10 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
       const double lateral = o.max_lateral_offset_m * (2.0 * u01(rng) - 1.0);
       const double yaw = common::WrapAngle(2.0 * M_PI * u01(rng));
       if (std::any_of(used.begin(), used.end(), [&](double u) { return std::abs(u - s) < o.min_separation_m; })) continue;
+      // The route's point first, then its normal: the operands of one expression are unsequenced.
       Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();
-      const Eigen::Vector2d centre = at(s, &tangent) + lateral * Eigen::Vector2d(-tangent.y(), tangent.x());
+      const Eigen::Vector2d on_route = at(s, &tangent);
+      const Eigen::Vector2d centre = on_route + lateral * Eigen::Vector2d(-tangent.y(), tangent.x());
       MobileManipulatorSeedResult::PlacedObstacle placed;
       placed.model = inst.model;
       placed.center = inst.footprint.center();
@@ -155,6 +185,7 @@ void MobileManipulatorRunner::PlaceUnmappedObstacles(int seed, const PlanarPose&
       const Eigen::Vector2d origin = centre - Eigen::Rotation2Dd(yaw) * placed.center;
       placed.pose = {origin.x(), origin.y(), yaw};
       const Rect rect = ObstacleRect(placed);
+      placed.corners_world = rect.Corners();
       // On known free floor, clear of the robot at its start and at its goal.
       const auto cells = CellsUnder(I.planning_map, rect);
       if (cells.empty()) continue;

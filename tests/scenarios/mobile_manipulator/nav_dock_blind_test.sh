@@ -40,4 +40,23 @@ assert m["nav_obstacles_placed"] >= 1, "no obstacle placed"
 assert m["nav_replans"] == 0, "a blind camera cannot have caused a replan"
 assert m["nav_collision_frames"] > 0 or m["nav_success"] < 0.5, "the blind robot got through untouched"
 PY
+# Where they stood: each footprint's centre within max_lateral_offset_m (0.3) of the route they were placed on, and
+# 2.5 m or more from its start and end (min_from_start_m, min_from_goal_m): the placement does what the file says.
+/usr/bin/python3 - "$scratch/out/aimm.json" <<'PY' || exit 1
+import json, math, sys
+seed = json.load(open(sys.argv[1]))["seeds"][0]
+route = seed["obstacle_route"]
+assert len(route) >= 2 and seed["obstacles"], "no route or no obstacle in the report"
+def seg_dist(p, a, b):
+    ab = (b[0] - a[0], b[1] - a[1]); L2 = ab[0] ** 2 + ab[1] ** 2
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / L2))
+    return math.hypot(p[0] - a[0] - t * ab[0], p[1] - a[1] - t * ab[1])
+for o in seed["obstacles"]:
+    c = [sum(q[0] for q in o["corners"]) / 4, sum(q[1] for q in o["corners"]) / 4]
+    d = min(seg_dist(c, route[i], route[i + 1]) for i in range(len(route) - 1))
+    print(f"{o['model']}: centre {d:.3f} m off the route")
+    assert d <= 0.3 + 1e-6, f"{o['model']} stands {d:.3f} m off its route"
+    for end in (route[0], route[-1]):
+        assert math.hypot(c[0] - end[0], c[1] - end[1]) >= 2.5, f"{o['model']} too close to the route's end"
+PY
 echo "PASS"

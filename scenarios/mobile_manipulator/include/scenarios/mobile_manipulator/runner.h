@@ -74,8 +74,10 @@ class MobileManipulatorSeedResult : public SeedResult {
     common::PlanarPose pose;
     Eigen::Vector2d half_extents = Eigen::Vector2d::Zero();
     Eigen::Vector2d center = Eigen::Vector2d::Zero();  // of the footprint, in the obstacle's frame
+    std::array<Eigen::Vector2d, 4> corners_world;      // the footprint rectangle in the world
   };
   std::vector<PlacedObstacle> obstacles;
+  std::vector<Eigen::Vector2d> obstacle_route;  // the route they were placed on (planned from the true start)
   std::vector<std::vector<Eigen::Vector2d>> replanned_paths;
   std::vector<Eigen::Vector2d> marked_obstacle_points;  // world: what the robot marked on its map
   nlohmann::json report;  // per-seed block of the report page
