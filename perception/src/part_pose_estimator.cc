@@ -194,6 +194,20 @@ struct ScoringContext {
   const PartPoseConfig* config = nullptr;
 };
 
+ScoringContext MakeScoringContext(const cv::Mat& depth, const CameraIntrinsics& intrinsics,
+                                  const Eigen::Isometry3d& X_frame_camera, const Eigen::Vector3d& plane_n,
+                                  double plane_d, const CloudN& model, const NearestGrid& model_grid) {
+  ScoringContext context;
+  context.depth = &depth;
+  context.intrinsics = &intrinsics;
+  context.X_camera_frame = X_frame_camera.inverse();
+  context.plane_n = plane_n;
+  context.plane_d = plane_d;
+  context.model = &model;
+  context.model_grid = &model_grid;
+  return context;
+}
+
 // Fitness and rmse of the scene points against the placed model (inliers within inlier_distance_m), and the
 // free-space test of the placed model's points against the image. A point under the table contradicts it. A point
 // in the image is checked against the front-most surface measured in the 3 x 3 pixels around its projection (the
@@ -936,14 +950,8 @@ PartPoseResult EstimatePartPose(const cv::Mat& depth, const CameraIntrinsics& in
   }
   const CloudN::Ptr& model_cloud = prepared.impl_->cloud;
   const NearestGrid model_grid(*model_cloud, std::max(config.icp_max_correspondence_m, config.inlier_distance_m));
-  ScoringContext context;
-  context.depth = &depth;
-  context.intrinsics = &intrinsics;
-  context.X_camera_frame = X_frame_camera.inverse();
-  context.plane_n = plane_n;
-  context.plane_d = plane_d;
-  context.model = model_cloud.get();
-  context.model_grid = &model_grid;
+  ScoringContext context =
+      MakeScoringContext(depth, intrinsics, X_frame_camera, plane_n, plane_d, *model_cloud, model_grid);
   context.config = &config;
   // The candidates in order until one passes: the part is usually the first (a whole view of the right size), so
   // the others cost only when it fails (another object of the part's size, the part cut by the image's border).
@@ -1004,14 +1012,8 @@ PartPoseScore ScorePartPose(const cv::Mat& depth, const CameraIntrinsics& intrin
   out.cluster_points = static_cast<int>(scene->size());
   const CloudN& model_cloud = *prepared.impl_->cloud;
   const NearestGrid model_grid(model_cloud, config.inlier_distance_m);
-  ScoringContext context;
-  context.depth = &depth;
-  context.intrinsics = &intrinsics;
-  context.X_camera_frame = X_frame_camera.inverse();
-  context.plane_n = plane_n;
-  context.plane_d = plane_d;
-  context.model = &model_cloud;
-  context.model_grid = &model_grid;
+  ScoringContext context =
+      MakeScoringContext(depth, intrinsics, X_frame_camera, plane_n, plane_d, model_cloud, model_grid);
   context.config = &config;
   Hypothesis h;
   h.X_part_frame = X_frame_part.inverse().matrix().cast<float>();

@@ -20,26 +20,8 @@ fail() {
 }
 
 # A valid scenario; each case below breaks one thing. $1: scene file.
-valid_scenario() {
-  cat <<EOF
-kind: furniture
-name: test/cli_bad_input
-scene: $1
-models_dir: $repo/models
-duration_s: 1
-seeds: 1
-camera: {name: kinect, width: 64, height: 48}
-control: {controller: translate_then_rotate}
-robots:
-  - name: bot
-    model: omnibot
-    carries: {name: chair, model: chair}
-    start: {x: 0, y: 0, yaw_deg: 0}
-    goal: {x: 0.5, y: 0, yaw_deg: 0}
-criteria:
-  - {metric: success_rate, op: ">=", threshold: 0.9}
-EOF
-}
+source "$repo/tests/scenarios/test_support/tiny_furniture_scenario.sh"
+valid_scenario() { tiny_furniture_scenario test/cli_bad_input "$1" 1 0.9; }
 
 # expect_bad_input NAME FILE FIELD ARGS...: runs `testbed ARGS... --out OUT` and checks the contract.
 # FILE and FIELD must both appear on the one stderr line (FILE may be empty for CLI arguments).

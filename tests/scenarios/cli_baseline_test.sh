@@ -15,24 +15,8 @@ mkdir -p "$scratch"
 scratch=$(cd "$scratch" && pwd)
 
 # The goal is 0.5 m away and the run lasts 1 s: no seed succeeds, and `success_rate >= 0` holds anyway.
-cat >"$scratch/tiny.yaml" <<YAML
-kind: furniture
-name: test/cli_baseline
-scene: $repo/scenes/living_room.xml
-models_dir: $repo/models
-duration_s: 1
-seeds: 4
-camera: {name: kinect, width: 64, height: 48}
-control: {controller: translate_then_rotate}
-robots:
-  - name: bot
-    model: omnibot
-    carries: {name: chair, model: chair}
-    start: {x: 0, y: 0, yaw_deg: 0}
-    goal: {x: 0.5, y: 0, yaw_deg: 0}
-criteria:
-  - {metric: success_rate, op: ">=", threshold: 0}
-YAML
+source "$repo/tests/scenarios/test_support/tiny_furniture_scenario.sh"
+tiny_furniture_scenario test/cli_baseline "$repo/scenes/living_room.xml" 4 0 >"$scratch/tiny.yaml"
 
 "$testbed" run "$scratch/tiny.yaml" --out "$scratch/first" >"$scratch/first.txt" 2>&1
 rc_first=$?
