@@ -37,3 +37,13 @@ add_executable(part_pose_replay part_pose_replay.cc)
 target_link_libraries(part_pose_replay PRIVATE testbed::sim testbed::perception nlohmann_json::nlohmann_json
                       opencv_imgcodecs opencv_imgproc testbed_warnings)
 target_compile_definitions(part_pose_replay PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# What each off-screen pass costs, single-sampled and with MuJoCo's default 4 samples, and the depth noise models.
+add_executable(render_passes_bench render_passes_bench.cc)
+target_link_libraries(render_passes_bench PRIVATE testbed::sim testbed_warnings)
+target_compile_definitions(render_passes_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The closed loop against its render-bound limit, one scenario of each system through the scenario core's hooks.
+add_executable(loop_bench loop_bench.cc)
+target_link_libraries(loop_bench PRIVATE testbed::registered_systems testbed::sim testbed_warnings)
+target_compile_definitions(loop_bench PRIVATE TESTBED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

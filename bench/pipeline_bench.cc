@@ -56,15 +56,15 @@ int main(int argc, char** argv) {
   const Row rows[2] = {Measure(config, gl, 640, 480, seconds), Measure(config, gl, 432, 368, seconds)};
 
   std::printf("Per camera frame (mean ms):\n");
-  std::printf("%-10s | %10s %10s %10s %10s | %9s %9s %9s | %8s %7s | %9s %6s\n", "input", "render", "segment",
-              "depth", "detector", "lifting", "register", "tracking", "physics", "control", "perc. FPS", "RTF");
-  std::printf("%-10s | %10s %10s %10s %10s | %9s %9s %9s | %8s %7s | %9s %6s\n", "", "RGB-D", "(sim)", "noise(sim)",
+  std::printf("%-10s | %10s %10s %10s | %9s %9s %9s | %8s %7s | %9s %6s\n", "input", "render", "depth",
+              "detector", "lifting", "register", "tracking", "physics", "control", "perc. FPS", "RTF");
+  std::printf("%-10s | %10s %10s %10s | %9s %9s %9s | %8s %7s | %9s %6s\n", "", "depth+seg", "noise(sim)",
               "(sim)", "", "", "", "/frame", "", "", "");
   for (const Row& r : rows) {
     auto ms = [&](const char* k) { return r.ms.count(k) ? r.ms.at(k) : 0.0; };
     const double perception = ms("lifting") + ms("registration") + ms("tracking");
-    std::printf("%-10s | %10.2f %10.2f %10.2f %10.3f | %9.3f %9.3f %9.3f | %8.2f %7.3f | %9.0f %6.2f\n",
-                r.size.c_str(), ms("render_rgbd"), ms("render_segmentation"), ms("depth_noise_simulated"),
+    std::printf("%-10s | %10.2f %10.2f %10.3f | %9.3f %9.3f %9.3f | %8.2f %7.3f | %9.0f %6.2f\n",
+                r.size.c_str(), ms("render_depth_segmentation"), ms("depth_noise_simulated"),
                 ms("detection_simulated"), ms("lifting"), ms("registration"), ms("tracking"), ms("physics"),
                 ms("control"), 1000.0 / perception, r.rtf);
   }
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
   const double pose_here = rows[0].ms.at("lifting") + rows[0].ms.at("registration");
   std::printf("\nRatios in this run: pose recovery reference / here at 640x480 = %.1f; render 640x480 / 432x368 = %.2f;"
               "\nreal-time factor at 640x480 = %.2f (%.1f s simulated in %.1f s wall).\n",
-              0.31 / pose_here, rows[0].ms.at("render_rgbd") / rows[1].ms.at("render_rgbd"), rows[0].rtf, rows[0].sim_s,
+              0.31 / pose_here, rows[0].ms.at("render_depth_segmentation") / rows[1].ms.at("render_depth_segmentation"), rows[0].rtf, rows[0].sim_s,
               rows[0].wall_s);
   return 0;
 }

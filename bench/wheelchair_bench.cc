@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   const struct {
     const char* stage;
     bool deployable;
-  } order[] = {{"render_rgbd", false},       {"render_segmentation", false}, {"detector_simulated", false},
+  } order[] = {{"render_rgbd", false},       {"render_segmentation", false}, {"render_depth_segmentation", false},
+               {"detector_simulated", false},
                {"depth_noise_simulated", false}, {"odometry_simulated", false}, {"box_depth", true},
                {"sort", true},               {"semantic_map", true},         {"control", true},
                {"physics", false}};
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   std::printf("%-46s %12.2f (simulated %.1f s in %.1f s wall)\n", "real-time factor of the whole run",
               r.record.metrics.at("real_time_factor"), r.record.sim_duration_s, r.record.wall_s);
   std::printf("%-46s %12.2f x (render + segmentation vs deployable chain, same run)\n", "rendering / deployable",
-              (by["render_rgbd"].mean_ms + by["render_segmentation"].mean_ms) / deployable);
+              (by["render_rgbd"].mean_ms + by["render_segmentation"].mean_ms + by["render_depth_segmentation"].mean_ms) /
+                  deployable);
   return 0;
 }

@@ -71,8 +71,10 @@ GlContext::~GlContext() {
 #endif
 }
 
-OffscreenRenderer::OffscreenRenderer(GlContext& gl, const mjModel* model, int width, int height)
+OffscreenRenderer::OffscreenRenderer(GlContext& gl, const mjModel* model, int width, int height,
+                                     RendererOptions options)
     : model_(model), width_(width), height_(height) {
+  if (options.multisamples < 0) throw std::invalid_argument("multisamples must be >= 0");
   if (width > model->vis.global.offwidth || height > model->vis.global.offheight) {
     throw std::invalid_argument("render size " + std::to_string(width) + "x" + std::to_string(height) +
                                 " exceeds the scene's <visual><global offwidth/offheight> (" +
@@ -85,7 +87,11 @@ OffscreenRenderer::OffscreenRenderer(GlContext& gl, const mjModel* model, int wi
   mjv_defaultScene(&scene_);
   mjv_makeScene(model, &scene_, 2000);
   mjr_defaultContext(&context_);
-  mjr_makeContext(model, &context_, mjFONTSCALE_100);
+  // mjr_makeContext reads the sample count from the model's <visual><quality offsamples>; a shallow copy of the
+  // struct carries this renderer's count without touching the caller's model (its arrays are read, not owned).
+  mjModel sampled = *model;
+  sampled.vis.quality.offsamples = options.multisamples;
+  mjr_makeContext(&sampled, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: offscreen buffer unavailable");
   mjv_defaultOption(&option_);
@@ -103,7 +109,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   mjv_freeScene(&scene_);
 }
 
-void OffscreenRenderer::Render(const mjData* data, int camera_id, bool segmentation,
+void OffscreenRenderer::Render(const mjData* data, int camera_id, bool segmentation, Read read,
                                const std::vector<bool>* only_geoms) {
   // Several renderers may share the process's one GL context: bind this one's framebuffer each time.
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -141,13 +147,30 @@ void OffscreenRenderer::Render(const mjData* data, int camera_id, bool segmentat
   }
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
-  mjr_readPixels(rgb_buffer_.ptr<unsigned char>(), segmentation ? nullptr : depth_buffer_.ptr<float>(), viewport,
-                 &context_);
+  // Only what is read is copied back: on llvmpipe each read-back is a pass over the whole framebuffer.
+  mjr_readPixels(read == Read::kDepth ? nullptr : rgb_buffer_.ptr<unsigned char>(),
+                 read == Read::kColour ? nullptr : depth_buffer_.ptr<float>(), viewport, &context_);
 }
 
 void OffscreenRenderer::RenderRgbd(const mjData* data, int camera_id, RenderedImages* out) {
-  Render(data, camera_id, false);
+  Render(data, camera_id, false, Read::kColourAndDepth);
   cv::flip(rgb_buffer_, out->rgb, 0);
+  ConvertDepth(out);
+}
+
+void OffscreenRenderer::RenderDepth(const mjData* data, int camera_id, RenderedImages* out) {
+  // The segmentation colouring draws without lighting or textures: the cheapest pass that writes the same depth.
+  Render(data, camera_id, true, Read::kDepth);
+  ConvertDepth(out);
+}
+
+void OffscreenRenderer::RenderDepthSegmentation(const mjData* data, int camera_id, RenderedImages* out) {
+  Render(data, camera_id, true, Read::kColourAndDepth);
+  ConvertDepth(out);
+  ConvertSegmentation(out);
+}
+
+void OffscreenRenderer::ConvertDepth(RenderedImages* out) const {
   // Window-space z -> metric depth along the optical axis, for MuJoCo's perspective projection
   // with near = znear * extent and far = zfar * extent.
   const double extent = model_->stat.extent;
@@ -166,7 +189,11 @@ void OffscreenRenderer::RenderRgbd(const mjData* data, int camera_id, RenderedIm
 
 void OffscreenRenderer::RenderSegmentation(const mjData* data, int camera_id, RenderedImages* out,
                                            const std::vector<bool>* only_geoms) {
-  Render(data, camera_id, true, only_geoms);
+  Render(data, camera_id, true, Read::kColour, only_geoms);
+  ConvertSegmentation(out);
+}
+
+void OffscreenRenderer::ConvertSegmentation(RenderedImages* out) const {
   out->segmentation.create(height_, width_, CV_32SC1);
   for (int r = 0; r < height_; ++r) {
     const unsigned char* src = rgb_buffer_.ptr<unsigned char>(height_ - 1 - r);

@@ -243,6 +243,53 @@ TEST_F(OffscreenRendererTest, LightScaleDimsTheColourPass) {
   EXPECT_EQ(cv::countNonZero(cv::abs(bright.depth - dim.depth) > 1e-6), 0);  // geometry is unchanged
 }
 
+// The passes that leave out colour must not change what they do read: a simulated detector's visibility test and
+// a depth camera's points are the same whichever pass made them.
+void ExpectSamePassesAt(OffscreenRenderer& renderer, const mjData* data, int camera) {
+  RenderedImages rgbd, seg, depth_only, depth_seg;
+  renderer.RenderRgbd(data, camera, &rgbd);
+  renderer.RenderSegmentation(data, camera, &seg);
+  renderer.RenderDepth(data, camera, &depth_only);
+  renderer.RenderDepthSegmentation(data, camera, &depth_seg);
+  ASSERT_GT(cv::countNonZero(rgbd.depth > 0.0f), rgbd.depth.total() / 4);
+  EXPECT_EQ(cv::countNonZero(rgbd.depth != depth_only.depth), 0);
+  EXPECT_EQ(cv::countNonZero(rgbd.depth != depth_seg.depth), 0);
+  EXPECT_EQ(cv::countNonZero(seg.segmentation != depth_seg.segmentation), 0);
+  EXPECT_TRUE(depth_seg.rgb.empty());  // not read, not written
+}
+
+TEST_F(OffscreenRendererTest, DepthOnlyAndDepthSegmentationPassesMatchTheFullPasses) {
+  OffscreenRenderer renderer(Gl(), model_.get(), kWidth, kHeight);
+  for (const char* camera : {"front", "edge", "axis"}) {
+    SCOPED_TRACE(camera);
+    ExpectSamePassesAt(renderer, data_.get(), Camera(camera));
+  }
+}
+
+TEST(LivingRoomCamera, DepthOnlyAndDepthSegmentationPassesMatchTheFullPasses) {
+  // A real scene: textures, a skybox, the furniture's meshes.
+  SceneSpec spec;
+  spec.scene_file = sim_test::LivingRoom();
+  World world(spec);
+  OffscreenRenderer renderer(Gl(), world.model(), 640, 480);
+  ExpectSamePassesAt(renderer, world.data(), mj_name2id(world.model(), mjOBJ_CAMERA, "kinect"));
+}
+
+TEST_F(OffscreenRendererTest, SingleSampledUnlessAsked) {
+  OffscreenRenderer plain(Gl(), model_.get(), kWidth, kHeight);
+  EXPECT_EQ(plain.multisamples(), 0);
+  RendererOptions antialiased;
+  antialiased.multisamples = 4;
+  OffscreenRenderer smooth(Gl(), model_.get(), kWidth, kHeight, antialiased);
+  EXPECT_EQ(smooth.multisamples(), 4);
+  EXPECT_EQ(model_->vis.quality.offsamples, 4);  // the caller's model is untouched (MuJoCo's default)
+  // Antialiasing blends colours at the ball's rim: more distinct colours than the single-sampled image has.
+  RenderedImages a, b;
+  plain.RenderRgbd(data_.get(), Camera("front"), &a);
+  smooth.RenderRgbd(data_.get(), Camera("front"), &b);
+  EXPECT_GT(cv::countNonZero(cv::abs(cv::Mat(a.rgb.reshape(1))) != cv::Mat(b.rgb.reshape(1))), 10);
+}
+
 TEST_F(OffscreenRendererTest, SizeBeyondTheScenesOffscreenBufferThrows) {
   EXPECT_THROW(OffscreenRenderer(Gl(), model_.get(), kWidth + 1, kHeight), std::invalid_argument);
   EXPECT_THROW(OffscreenRenderer(Gl(), model_.get(), kWidth, kHeight + 1), std::invalid_argument);

@@ -196,9 +196,10 @@ DatasetScenarioConfig LoadDatasetScenario(const std::string& path) {
   f.Optional("seed", &c.seed);
 
   if (f.Has("camera")) {
-    Fields k(path, "camera", f.Node("camera"), {"width", "height", "depth_noise", "min_range_m"});
+    Fields k(path, "camera", f.Node("camera"), {"width", "height", "depth_noise", "min_range_m", "multisamples"});
     k.Optional("width", &c.width);
     k.Optional("height", &c.height);
+    c.multisamples = k.Multisamples("multisamples", c.multisamples);
     if (c.width < 16 || c.height < 16 || c.width > 4096 || c.height > 4096) {
       k.Fail("camera.width/height", "must be within 16..4096 pixels");
     }

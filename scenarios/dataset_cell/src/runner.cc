@@ -169,7 +169,8 @@ DatasetRunner::DatasetRunner(const DatasetScenarioConfig& config, sim::GlContext
   if (config_.width > gl.max_width() || config_.height > gl.max_height()) {
     throw ScenarioError(config_.file, "camera.width/height", "larger than the GL context");
   }
-  impl_->renderer = std::make_unique<sim::OffscreenRenderer>(gl, w.model(), config_.width, config_.height);
+  impl_->renderer = std::make_unique<sim::OffscreenRenderer>(gl, w.model(), config_.width, config_.height,
+                                                                   sim::RendererOptions{config_.multisamples});
   impl_->arm = std::make_unique<sim::SimulatedArm>(&w, config_.arm_model);
   impl_->X_world_base.translation() = config_.arm_base_world;
   // The true hand-eye transform is whatever the model's geometry says; the pipeline only ever sees a

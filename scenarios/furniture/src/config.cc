@@ -117,6 +117,7 @@ void ReadCamera(Fields f, CameraConfig* c) {
   c->rate_hz = f.Positive("rate_hz", c->rate_hz);
   c->latency_s = f.NonNegative("latency_s", c->latency_s);
   c->depth_noise.kind = yaml_detail::ReadParsed(f, "depth_noise", "tof", sim::ParseDepthNoiseKind);
+  c->multisamples = f.Multisamples("multisamples", c->multisamples);
 }
 
 }  // namespace
@@ -131,7 +132,7 @@ FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
   c.duration_s = f.Positive("duration_s", c.duration_s);
   file.ReadSeeds(&c.seeds, &c.ci_seeds);
 
-  if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise"}), &c.camera);
+  if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise", "multisamples"}), &c.camera);
   c.calibration_error = ReadCalibrationError(f, "calibration");
   if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector"),
                         {"pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",

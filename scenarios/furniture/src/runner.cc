@@ -86,7 +86,7 @@ struct FurnitureRunner::Impl {
   }
 
   Impl(const FurnitureScenarioConfig& c, sim::GlContext& gl)
-      : config(c), world(Spec(c)), renderer(gl, world, CheckedWidth(c, world), c.camera.height) {
+      : config(c), world(Spec(c)), renderer(gl, world, CheckedWidth(c, world), c.camera.height, sim::RendererOptions{c.camera.multisamples}) {
     camera_id = world.FindCamera(c.camera.name);
     if (camera_id < 0) throw ScenarioError(c.file, "camera.name", "scene has no camera '" + c.camera.name + "'");
 
@@ -235,13 +235,19 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
   for (int step = 0; step <= total_steps; ++step) {
     const double t = s.world.time();
     if (step % steps_per_frame == 0) {
-      {
-        perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
-        s.renderer.RenderRgbd(s.world.data(), s.camera_id, &images);
-      }
-      {
+      if (hook) {
+        // A frame hook may read the colour image (saved frames): render it, then the segmentation.
+        {
+          perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
+          s.renderer.RenderRgbd(s.world.data(), s.camera_id, &images);
+        }
         perception::StageTimer::ScopedStage st(&timer, "render_segmentation");
         s.renderer.RenderSegmentation(s.world.data(), s.camera_id, &images);
+      } else {
+        // Nothing in the loop reads colour (the detector is simulated from depth and segmentation, the estimator
+        // lifts depth): one pass gives both, with the same depth and ids as the two passes above.
+        perception::StageTimer::ScopedStage st(&timer, "render_depth_segmentation");
+        s.renderer.RenderDepthSegmentation(s.world.data(), s.camera_id, &images);
       }
       sim::DetectorGroundTruth truth;
       std::vector<perception::KeypointDetection> detections;

@@ -453,7 +453,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
   if (f.Has("docking")) {
     Fields k(path, "docking", f.Node("docking"),
              {"marker_site", "docked_pose_site", "marker_id", "dictionary", "marker_side_m", "camera", "width", "height",
-              "rate_hz", "controller", "success_position_m", "success_yaw_deg"});
+              "multisamples", "rate_hz", "controller", "success_position_m", "success_yaw_deg"});
     k.Optional("marker_site", &d.station_marker_site);
     k.Optional("docked_pose_site", &d.docked_pose_site);
     k.Optional("marker_id", &d.marker_id);
@@ -462,6 +462,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     d.marker_side_m = k.Positive("marker_side_m", d.marker_side_m);
     k.Optional("camera", &d.camera);
     ReadImageSize(k, "docking", &d.width, &d.height);
+    d.multisamples = k.Multisamples("multisamples", d.multisamples);
     d.rate_hz = k.Positive("rate_hz", d.rate_hz);
     if (k.Has("controller")) ReadController(Fields(path, "docking.controller", k.Node("controller"),
                                                    {"linear_gain", "angular_gain", "max_linear_mps", "max_angular_deg_s",

@@ -352,8 +352,13 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
   sim::OffscreenRenderer& renderer = I.fetch_renderer ? *I.fetch_renderer : *I.wrist_renderer;
   sim::RenderedImages img;
   {
-    perception::StageTimer::ScopedStage s(run->timer, "render_wrist_rgbd");
-    renderer.RenderRgbd(world, I.wrist_camera, &img);
+    // The pose estimator reads depth only; the colour is rendered for a frame hook (saved frames) alone.
+    perception::StageTimer::ScopedStage s(run->timer, *run->hook ? "render_wrist_rgbd" : "render_wrist_depth");
+    if (*run->hook) {
+      renderer.RenderRgbd(world, I.wrist_camera, &img);
+    } else {
+      renderer.RenderDepth(world, I.wrist_camera, &img);
+    }
   }
   const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.wrist_camera, f.width, f.height);
   const sim::DepthNoiseConfig& noise = f.depth_noise;

@@ -90,7 +90,8 @@ MobileManipulatorRunner::MobileManipulatorRunner(const MobileManipulatorScenario
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(c.file, "robot", std::string("swerve geometry of the model: ") + e.what());
   }
-  I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.docking.width, c.docking.height);
+  I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.docking.width, c.docking.height,
+                                                      sim::RendererOptions{c.docking.multisamples});
   I.robot_geoms = world.GeomsOf(c.robot);
   I.floor = world.GroundPlanes();
 

@@ -228,7 +228,7 @@ std::vector<Eigen::Vector2d> MobileManipulatorRunner::SenseObstacles(const Plana
   sim::RenderedImages img;
   {
     perception::StageTimer::ScopedStage s(timer, "obstacle_render");
-    I.obstacle_renderer->RenderRgbd(*I.world, I.obstacle_camera, &img);
+    I.obstacle_renderer->RenderDepth(*I.world, I.obstacle_camera, &img);  // depth is all the points read
   }
   cv::Mat depth;
   {

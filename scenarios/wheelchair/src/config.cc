@@ -99,9 +99,10 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
   if (f.Has("camera")) {
     Fields k(path, "camera", f.Node("camera"),
              {"width", "height", "rate_hz", "control_rate_hz", "depth_noise", "min_range_m", "max_range_m",
-              "sigma_disparity_px", "sigma_disparity_offset_px"});
+              "sigma_disparity_px", "sigma_disparity_offset_px", "multisamples"});
     k.Optional("width", &c.width);
     k.Optional("height", &c.height);
+    c.multisamples = k.Multisamples("multisamples", c.multisamples);
     if (c.width < 16 || c.height < 16 || c.width > 1280 || c.height > 1024) {
       k.Fail("camera.width/height", "must be within 16..1280 x 16..1024 pixels");
     }

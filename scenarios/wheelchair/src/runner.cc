@@ -207,7 +207,8 @@ WheelchairRunner::WheelchairRunner(const WheelchairScenarioConfig& config, sim::
                             std::to_string(world.offscreen_width()) + " x " + std::to_string(world.offscreen_height()) +
                             " (<visual><global offwidth/offheight> in " + c.scene_file + ")");
   }
-  I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.width, c.height);
+  I.renderer = std::make_unique<sim::OffscreenRenderer>(gl, world.model(), c.width, c.height,
+                                                           sim::RendererOptions{c.multisamples});
 }
 
 WheelchairRunner::~WheelchairRunner() = default;
@@ -316,13 +317,19 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
       }
 
       if (camera_tick) {
-        {
-          perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
-          I.renderer->RenderRgbd(world, I.camera, &img);
-        }
-        {
+        if (hook) {
+          // A frame hook may read the colour image (saved frames): render it, then the segmentation.
+          {
+            perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
+            I.renderer->RenderRgbd(world, I.camera, &img);
+          }
           perception::StageTimer::ScopedStage st(&timer, "render_segmentation");
           I.renderer->RenderSegmentation(world, I.camera, &img);
+        } else {
+          // Nothing in the loop reads colour (the box detector is simulated from segmentation and depth): one pass
+          // gives both, with the same depth and ids as the two passes above.
+          perception::StageTimer::ScopedStage st(&timer, "render_depth_segmentation");
+          I.renderer->RenderDepthSegmentation(world, I.camera, &img);
         }
         // The camera's true calibration, for simulating what it sees and for scoring; perception gets the stated one.
         const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.camera, c.width, c.height);

@@ -42,17 +42,31 @@ struct RenderedImages {
   cv::Mat segmentation;  // CV_32SC1, MuJoCo geom id per pixel, -1 for background
 };
 
+// How a renderer's framebuffer is made. MuJoCo's default offscreen buffer has 4 samples of multisampling: on
+// llvmpipe that is most of a frame's cost, and a resolved segmentation buffer blends the id colours of
+// neighbouring geoms at their edges into ids of neither. Renderers are single-sampled unless asked.
+struct RendererOptions {
+  int multisamples = 0;  // 0: none; 2, 4, 8...: the colour pass is antialiased (a scenario's `camera.multisamples`)
+};
+
 class OffscreenRenderer {
  public:
-  OffscreenRenderer(GlContext& gl, const mjModel* model, int width, int height);
-  OffscreenRenderer(GlContext& gl, const World& world, int width, int height)
-      : OffscreenRenderer(gl, world.model(), width, height) {}
+  OffscreenRenderer(GlContext& gl, const mjModel* model, int width, int height, RendererOptions options = {});
+  OffscreenRenderer(GlContext& gl, const World& world, int width, int height, RendererOptions options = {})
+      : OffscreenRenderer(gl, world.model(), width, height, options) {}
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   // Colour and depth from one pass.
   void RenderRgbd(const mjData* data, int camera_id, RenderedImages* out);
+  // Depth alone, for consumers that read no colour (a depth camera's obstacle points, a simulated keypoint
+  // detector's visibility test): one pass with lighting, textures and the colour read-back left out. The same
+  // depth as RenderRgbd's (the same geometry and projection; tests/sim/offscreen_renderer_test.cc compares them).
+  void RenderDepth(const mjData* data, int camera_id, RenderedImages* out);
+  // Depth and segmentation from one pass: what a simulated detector reads, at the cost of the segmentation
+  // pass alone. `out->rgb` is left as it was.
+  void RenderDepthSegmentation(const mjData* data, int camera_id, RenderedImages* out);
   // A second pass with MuJoCo's segmentation colouring (segid + 1 encoded in RGB). With `only_geoms`
   // (a flag per model geom), every other geom is left out of the pass: the amodal (unoccluded)
   // silhouette of an object, as BOP's mask/ needs.
@@ -64,6 +78,10 @@ class OffscreenRenderer {
                           const std::vector<bool>* only_geoms = nullptr) {
     RenderSegmentation(world.data(), camera_id, out, only_geoms);
   }
+  void RenderDepth(const World& world, int camera_id, RenderedImages* out) { RenderDepth(world.data(), camera_id, out); }
+  void RenderDepthSegmentation(const World& world, int camera_id, RenderedImages* out) {
+    RenderDepthSegmentation(world.data(), camera_id, out);
+  }
   // Scales the ambient, diffuse and specular light of every light (headlight included) and the emission
   // of every material in the colour pass: 1 renders the model as written; below 1 dims the scene, e.g. a
   // cell whose white fabric drops under a chroma key's threshold.
@@ -72,9 +90,14 @@ class OffscreenRenderer {
 
   int width() const { return width_; }
   int height() const { return height_; }
+  int multisamples() const { return context_.offSamples; }
 
  private:
-  void Render(const mjData* data, int camera_id, bool segmentation, const std::vector<bool>* only_geoms = nullptr);
+  enum class Read { kColour, kDepth, kColourAndDepth };
+  void Render(const mjData* data, int camera_id, bool segmentation, Read read,
+              const std::vector<bool>* only_geoms = nullptr);
+  void ConvertDepth(RenderedImages* out) const;        // depth_buffer_ -> out->depth (metres, top row first)
+  void ConvertSegmentation(RenderedImages* out) const;  // rgb_buffer_ ids -> out->segmentation
 
   const mjModel* model_;
   int width_, height_;

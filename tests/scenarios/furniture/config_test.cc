@@ -142,6 +142,7 @@ TEST_F(ScenarioConfigTest, TwoChairsSwapIsReadAsWritten) {
   EXPECT_EQ(c.camera.name, "kinect");
   EXPECT_EQ(c.camera.width, 640);
   EXPECT_EQ(c.camera.depth_noise.kind, sim::DepthNoiseKind::kTimeOfFlight);
+  EXPECT_EQ(c.camera.multisamples, 0);  // not asked: single-sampled
   EXPECT_EQ(c.control.controller, "translate_then_rotate");
   EXPECT_DOUBLE_EQ(c.control.params.at("linear_speed_mps"), 0.15);
   ASSERT_EQ(c.static_objects.size(), 6u);
@@ -350,6 +351,7 @@ TEST_F(ScenarioConfigTest, OutOfRangeRatesAndCountsAreRejected) {
       {base + "seeds: 0\n", "seeds"},
       {base + "seeds: 2\nci_seeds: 3\n", "ci_seeds"},
       {Replace(base, "width: 64", "width: 8"), "camera.width/height"},
+      {Replace(base, "width: 64", "width: 64, multisamples: 3"), "camera.multisamples"},
       {base + "perception: {tracker: {confirm_hits: 0}}\n", "perception.tracker.confirm_hits"},
       {Replace(base, "op: \">=\"", "op: \"==\""), "criteria[0].op"},
   };

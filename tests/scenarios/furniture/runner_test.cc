@@ -42,9 +42,38 @@ TEST(FurnitureRunner, SameSeedSameNumbersOtherSeedOtherNumbers) {
   EXPECT_EQ(a.objects[0].t.size(), 61u);
   EXPECT_GT(a.objects[0].ground_truth.back().x - a.objects[0].ground_truth.front().x, 0.1);  // it drove
   EXPECT_LT(a.metrics.at("ate_mean_x_m"), 0.05);
-  for (const char* stage : {"render_rgbd", "render_segmentation", "lifting", "registration", "tracking", "physics"}) {
+  // No frame hook: nothing reads colour, so depth and segmentation come from one pass.
+  for (const char* stage : {"render_depth_segmentation", "lifting", "registration", "tracking", "physics"}) {
     EXPECT_GT(a.metrics.count(std::string("timing_") + stage + "_ms"), 0u) << stage;
   }
+}
+
+TEST(FurnitureRunner, AFrameHookGetsColourAndChangesNoNumber) {
+  // With a hook the colour pass and a separate segmentation pass run; without one, a single depth + segmentation
+  // pass. What the loop reads is the same either way, so every estimate is too.
+  const FurnitureScenarioConfig c = ShortSwap();
+  FurnitureRunner runner(c, Gl());
+  int frames = 0, coloured = 0;
+  const FurnitureRun plain = runner.RunSeed(2);
+  const FurnitureRun hooked = runner.RunSeed(2, [&](const FurnitureFrameView& f) {
+    ++frames;
+    coloured += !f.images->rgb.empty() && cv::countNonZero(f.images->rgb.reshape(1)) > 0;
+  });
+  ASSERT_TRUE(plain.completed) << plain.failure_reason;
+  EXPECT_EQ(frames, static_cast<int>(plain.objects[0].t.size()));
+  EXPECT_EQ(coloured, frames);
+  ASSERT_EQ(plain.objects.size(), hooked.objects.size());
+  for (size_t o = 0; o < plain.objects.size(); ++o) {
+    ASSERT_EQ(plain.objects[o].estimate.size(), hooked.objects[o].estimate.size());
+    for (size_t i = 0; i < plain.objects[o].estimate.size(); ++i) {
+      EXPECT_EQ(plain.objects[o].estimate[i].x, hooked.objects[o].estimate[i].x);
+      EXPECT_EQ(plain.objects[o].estimate[i].yaw, hooked.objects[o].estimate[i].yaw);
+      EXPECT_EQ(plain.objects[o].ground_truth[i].x, hooked.objects[o].ground_truth[i].x);
+    }
+  }
+  EXPECT_EQ(plain.metrics.at("ate_mean_x_m"), hooked.metrics.at("ate_mean_x_m"));
+  EXPECT_GT(hooked.metrics.count("timing_render_rgbd_ms"), 0u);
+  EXPECT_EQ(plain.metrics.count("timing_render_rgbd_ms"), 0u);
 }
 
 TEST(FurnitureRunner, PerceptionLatencyDelaysTheStartOfMotion) {

@@ -86,6 +86,15 @@ class Fields {
     if (!(value >= 0.0 && value <= 1.0)) Fail(Path(key), "must be a rate in [0, 1], got " + std::to_string(value));
     return value;
   }
+  // A camera's offscreen multisampling (sim::RendererOptions): 0 (none, the default: the loops' detectors read depth
+  // and segmentation, which antialiasing only blurs) or a power of two up to 16 for a colour image that needs it.
+  int Multisamples(const std::string& key, int value = 0) {
+    Optional(key, &value);
+    if (value != 0 && value != 2 && value != 4 && value != 8 && value != 16) {
+      Fail(Path(key), "must be 0, 2, 4, 8 or 16 samples, got " + std::to_string(value));
+    }
+    return value;
+  }
   const std::string& file() const { return file_; }
 
  private:

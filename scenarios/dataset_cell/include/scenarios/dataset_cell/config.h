@@ -49,6 +49,11 @@ struct DatasetScenarioConfig : yaml_detail::ScenarioHead {
   std::vector<std::string> ci_parts;  // subset for --ci
   int seed = 1;
   int width = 640, height = 480;
+  // Offscreen antialiasing (sim::RendererOptions). A dataset's colour images are its product and its labels are made
+  // from them, so the cell keeps MuJoCo's 4 samples unless the file says otherwise: single-sampled, the flat-lit cell's
+  // chroma key cuts exactly the rendered ground-truth silhouette (mask IoU 1.000, measured), which no real camera's
+  // optics allow.
+  int multisamples = 4;
   sim::DepthNoiseConfig depth_noise;
   // The intrinsics the annotation is told (scenarios/core/stated_calibration.h; drawn per case). The camera's
   // extrinsics are the hand-eye calibration, whose error is faults.hand_eye_*.

@@ -63,6 +63,7 @@ struct CameraConfig {
   double rate_hz = 15.0;
   double latency_s = 0.0;  // perception latency: estimates reach control this much later
   sim::DepthNoiseConfig depth_noise;
+  int multisamples = 0;  // offscreen antialiasing (sim::RendererOptions); the simulated detector reads no colour
 };
 
 struct ControlConfig {

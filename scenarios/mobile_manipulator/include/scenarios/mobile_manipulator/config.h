@@ -39,6 +39,7 @@ struct DockingTaskConfig {
   std::string camera = "docking_cam";  // camera of the robot model
   std::string camera_site = "docking_cam_optical";  // its optical frame (the nominal mounting, stated to perception)
   int width = 640, height = 480;
+  int multisamples = 0;  // offscreen antialiasing of the marker images (sim::RendererOptions)
   double rate_hz = 20.0;  // paper: 20 Hz IDS uEye
   control::MarkerDockingConfig controller;
   // Scoring: a run docked when the controller reports docked and the base stands within these of the true pose.

@@ -51,6 +51,7 @@ struct WheelchairScenarioConfig : yaml_detail::ScenarioHead {
   double duration_s = 60.0;  // longest run; a scripted path that ends earlier ends the run
 
   int width = 640, height = 480;
+  int multisamples = 0;  // offscreen antialiasing (sim::RendererOptions); the simulated detector reads no colour
   double camera_rate_hz = 10.0;
   double control_rate_hz = 20.0;
   sim::DepthNoiseConfig depth_noise;
