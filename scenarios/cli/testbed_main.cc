@@ -1,17 +1,32 @@
 // The `testbed` command line. It parses arguments and dispatches to the scenario core; it knows no system by
 // name (they register themselves through scenarios/cli/CMakeLists.txt).
 //   testbed run SCENARIO.yaml [--seeds N | --seed K|K-L|K,M] [--ci] [--out DIR] [--gl osmesa|egl] [--save-frames K]
-//                             [--baseline SUMMARY.json]
+//                             [--baseline SUMMARY.json] [--jobs N]
+//   testbed run SCENARIO.yaml --shard K/N --out SHARD_DIR [...]   only seeds[i] with i % N == K, into a shard folder
+//                             (manifest.json, seeds/<seed>.json, runs.jsonl); rerunning it resumes. --shard-from-env N
+//                             takes K from SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN) or JOB_COMPLETION_INDEX
+//   testbed merge SHARD_DIR... --out DIR [--baseline SUMMARY.json]   the shards' seeds summarised as one run
 //   testbed dataset SCENARIO.yaml [...]     the same as run, for a file of kind dataset_cell
-//   testbed suite DIR [--ci] [--out DIR] [...]   every *.yaml under DIR, one results table
+//   testbed suite DIR [--ci] [--out DIR] [--jobs N] [...]   every *.yaml under DIR, one results table
 //   testbed systems                         the registered kinds and their metrics
+// --jobs N runs N worker processes of this binary, each `run FILE --shard j/N` into DIR.partial/shards/j (its own GL
+// context), streams their progress lines and merges them into DIR: the same numbers as one process. A worker that
+// dies leaves its finished seeds there; the same command again resumes.
 // Exit codes: 0 every criterion held, 1 a criterion failed or a metric regressed significantly against --baseline,
 // 2 bad input (nothing written), 3 internal error.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -21,6 +36,7 @@
 #include "scenarios/core/baseline.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/scenario_runner.h"
+#include "scenarios/core/shards.h"
 #include "scenarios/core/system_registry.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/scene_composer.h"
@@ -98,6 +114,163 @@ void PrintSystems(const SystemRegistry& registry) {
   }
 }
 
+// A worker of --jobs that did not finish its shard.
+class WorkerFailure : public std::runtime_error {
+ public:
+  WorkerFailure(const std::string& what, bool bad_input) : std::runtime_error(what), bad_input_(bad_input) {}
+  bool bad_input() const { return bad_input_; }
+
+ private:
+  bool bad_input_;
+};
+
+// What a --jobs worker is told besides its shard: the options that change results (the manifest checks them).
+struct WorkerOptions {
+  std::string file;
+  std::vector<int> seeds;
+  bool ci = false;
+  int save_frames = 0;
+  std::string gl, log_level;
+};
+
+std::string SeedSpec(const std::vector<int>& seeds) {
+  std::string s;
+  for (int x : seeds) s += (s.empty() ? "" : ",") + std::to_string(x);
+  return s;
+}
+
+// Runs `jobs` workers (`/proc/self/exe run FILE --shard j/N --out DIR/j`), forwarding their output line by line as
+// it comes, and waits for all. Throws WorkerFailure naming every worker that did not exit 0.
+void RunWorkers(const WorkerOptions& w, int jobs, const fs::path& shards_dir) {
+  struct Worker {
+    pid_t pid = -1;
+    int fd = -1;
+    std::string pending;
+  };
+  std::vector<Worker> workers(jobs);
+  std::fflush(stdout);
+  for (int j = 0; j < jobs; ++j) {
+    std::vector<std::string> args = {"testbed", "run", w.file, "--shard", std::to_string(j) + "/" + std::to_string(jobs),
+                                     "--out", (shards_dir / std::to_string(j)).string(), "--seed", SeedSpec(w.seeds),
+                                     "--gl", w.gl, "--log-level", w.log_level};
+    if (w.ci) args.push_back("--ci");
+    if (w.save_frames > 0) {
+      args.push_back("--save-frames");
+      args.push_back(std::to_string(w.save_frames));
+    }
+    int pipe_fd[2];
+    if (pipe(pipe_fd) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid == 0) {
+      dup2(pipe_fd[1], STDOUT_FILENO);
+      dup2(pipe_fd[1], STDERR_FILENO);
+      close(pipe_fd[0]);
+      close(pipe_fd[1]);
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv("/proc/self/exe", argv.data());
+      std::fprintf(stderr, "testbed: cannot start a worker: %s\n", std::strerror(errno));
+      _exit(127);
+    }
+    close(pipe_fd[1]);
+    workers[j].pid = pid;
+    workers[j].fd = pipe_fd[0];
+  }
+  // Forward whole lines; a worker's lines stay in its order (they name their shard: "[shard j/N <scenario>]").
+  int open_pipes = jobs;
+  while (open_pipes > 0) {
+    std::vector<pollfd> fds;
+    std::vector<int> which;
+    for (int j = 0; j < jobs; ++j) {
+      if (workers[j].fd >= 0) {
+        fds.push_back({workers[j].fd, POLLIN, 0});
+        which.push_back(j);
+      }
+    }
+    if (poll(fds.data(), fds.size(), -1) < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    }
+    for (size_t i = 0; i < fds.size(); ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      Worker& wk = workers[which[i]];
+      char buf[4096];
+      const ssize_t n = read(wk.fd, buf, sizeof buf);
+      if (n > 0) {
+        wk.pending.append(buf, n);
+        for (size_t nl; (nl = wk.pending.find('\n')) != std::string::npos;) {
+          std::fwrite(wk.pending.data(), 1, nl + 1, stdout);
+          wk.pending.erase(0, nl + 1);
+        }
+        std::fflush(stdout);
+      } else if (n == 0 || errno != EINTR) {
+        if (!wk.pending.empty()) std::printf("%s\n", wk.pending.c_str());
+        close(wk.fd);
+        wk.fd = -1;
+        --open_pipes;
+      }
+    }
+  }
+  std::string failures;
+  bool bad_input = false;
+  for (int j = 0; j < jobs; ++j) {
+    int status = 0;
+    while (waitpid(workers[j].pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    std::string what;
+    if (WIFSIGNALED(status)) {
+      what = std::string("died of signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+      bad_input = bad_input || WEXITSTATUS(status) == 2;
+      what = "exited " + std::to_string(WEXITSTATUS(status));
+    }
+    if (!what.empty()) {
+      failures += (failures.empty() ? "" : "; ") + std::string("worker ") + std::to_string(j) + "/" + std::to_string(jobs) +
+                  " (pid " + std::to_string(workers[j].pid) + ") " + what;
+    }
+  }
+  if (!failures.empty()) {
+    throw WorkerFailure(failures + ". The seeds they finished are kept in " + shards_dir.string() +
+                            "; the same command again resumes them", bad_input);
+  }
+}
+
+// --jobs: the scenario's seeds in `jobs` worker processes, merged into `final_dir` as one run.
+ScenarioSummary RunInWorkers(const Scenario& scenario, const WorkerOptions& w, int jobs, SummaryOptions summary_options,
+                             const fs::path& final_dir) {
+  // DIR.partial is kept: its shards/ hold what an earlier, interrupted run of the same command finished.
+  OutputDir out(final_dir, OutputDir::Staging::kKeep);
+  const fs::path shards_dir = out.staging() / "shards";
+  for (const auto& e : fs::directory_iterator(out.staging())) {
+    if (e.path() != shards_dir) fs::remove_all(e.path());  // an interrupted merge's copies
+  }
+  RunWorkers(w, jobs, shards_dir);
+  std::vector<fs::path> dirs;
+  for (int j = 0; j < jobs; ++j) dirs.push_back(shards_dir / std::to_string(j));
+  const std::vector<ShardManifest> manifests = CheckShards(dirs);
+  const ScenarioSummary summary = MergeShards(scenario, dirs, manifests, summary_options, out);
+  fs::remove_all(shards_dir);
+  out.Commit();
+  return summary;
+}
+
+// --shard-from-env N: K from the array job's index (SLURM counts from --array's first index, Kubernetes'
+// Indexed Jobs from 0).
+std::string ShardFromEnv(const std::string& file, int count) {
+  int k = -1;
+  if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID")) {
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    k = std::atoi(id) - (min ? std::atoi(min) : 0);
+  } else if (const char* index = std::getenv("JOB_COMPLETION_INDEX")) {
+    k = std::atoi(index);
+  } else {
+    throw ScenarioError(file, "--shard-from-env", "neither SLURM_ARRAY_TASK_ID nor JOB_COMPLETION_INDEX is set");
+  }
+  return std::to_string(k) + "/" + std::to_string(count);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,31 +280,54 @@ int main(int argc, char** argv) {
   CLI::App app{"Simulation-backed integration testbed for assistive and industrial mobile robots"};
   app.require_subcommand(1);
   std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa", log_level = "info", seed_spec, baseline_file;
-  int seeds = 0, save_frames = 0;
+  std::string shard_spec;
+  std::vector<std::string> merge_dirs;
+  int seeds = 0, save_frames = 0, jobs = 1, shard_from_env = 0;
   bool ci = false;
   auto* run = app.add_subcommand("run", "run one scenario (any kind: " + registry.KindList() + ")");
   run->add_option("scenario", scenario_file, "scenario YAML")->required();
   auto* dataset = app.add_subcommand("dataset", "render and label a dataset (`run` for a file of kind dataset_cell)");
   dataset->add_option("scenario", scenario_file, "dataset scenario YAML")->required();
+  auto* merge = app.add_subcommand("merge", "summarise shard folders (run --shard K/N) as one run of all their seeds");
+  merge->add_option("shard_dirs", merge_dirs, "the shard folders, one per K of 0..N-1")->required();
   for (auto* sub : {run, dataset}) {
     auto* n = sub->add_option("--seeds", seeds, "run seeds 1..N (default: the scenario's `seeds`, or `ci_seeds` with --ci)")
                   ->check(CLI::Range(1, 100000));
     sub->add_option("--seed", seed_spec, "run exactly these seeds: K, K-L or a list (K,M-N); replays a seed of a full run")
         ->excludes(n);
+    auto* shard = sub->add_option("--shard", shard_spec,
+                                  "K/N: run only seeds[i] with i % N == K into the shard folder --out (resumes; "
+                                  "testbed merge joins the shards)");
+    auto* from_env = sub->add_option("--shard-from-env", shard_from_env,
+                                     "N: --shard K/N with K from SLURM_ARRAY_TASK_ID (- SLURM_ARRAY_TASK_MIN) or "
+                                     "JOB_COMPLETION_INDEX")
+                         ->check(CLI::Range(1, 100000))
+                         ->excludes(shard);
+    sub->add_option("--jobs", jobs, "run the seeds in N worker processes and merge them (default 1: this process)")
+        ->check(CLI::Range(1, 256))
+        ->excludes(shard)
+        ->excludes(from_env);
+  }
+  for (auto* sub : {run, dataset, merge}) {
     sub->add_option("--baseline", baseline_file,
                     "summary.json of an earlier run of this scenario: mark each metric better, worse or unchanged "
                     "(seed noise accounted for) and fail on a significant regression");
   }
   auto* suite = app.add_subcommand("suite", "run every scenario under a folder and print a results table");
   suite->add_option("dir", suite_dir, "folder of scenario YAML files")->required();
+  suite->add_option("--jobs", jobs, "run each scenario's seeds in N worker processes (default 1: this process)")
+      ->check(CLI::Range(1, 256));
   auto* systems = app.add_subcommand("systems", "list the scenario kinds and their metrics");
   for (auto* sub : {run, dataset, suite}) {
     sub->add_option("--out", out_dir, "output folder (default: out/<scenario name>)");
     sub->add_option("--save-frames", save_frames, "write every K-th camera frame of the first seed to DIR/frames")
         ->check(CLI::NonNegativeNumber);
+    sub->add_flag("--ci", ci, "the CI form: the scenario's `ci_seeds` (datasets: `ci_parts`), the same criteria");
+  }
+  merge->add_option("--out", out_dir, "output folder of the merged run")->required();
+  for (auto* sub : {run, dataset, suite, merge}) {
     sub->add_option("--log-level", log_level, "info (default) or debug (per-frame measurements and tracks)")
         ->check(CLI::IsMember({"info", "debug"}));
-    sub->add_flag("--ci", ci, "the CI form: the scenario's `ci_seeds` (datasets: `ci_parts`), the same criteria");
     sub->add_option("--gl", gl_name, "rendering backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
   }
   try {
@@ -146,6 +342,52 @@ int main(int argc, char** argv) {
     return 0;
   }
   spdlog::set_level(log_level == "debug" ? spdlog::level::debug : spdlog::level::info);
+
+  const std::string command = CommandLine(argc, argv);
+  if (merge->parsed()) {
+    try {
+      // The shards say which file and seeds they are of; their seeds are loaded, not run (Prepare still runs: a
+      // report may draw the compiled scene).
+      const std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
+      const std::vector<ShardManifest> manifests = CheckShards(dirs);
+      const ShardManifest& m = manifests.front();
+      std::unique_ptr<Scenario> scenario = registry.Load(m.scenario_file);
+      if (FileContentHash(m.scenario_file) != m.file_hash) {
+        throw ScenarioError((dirs.front() / "manifest.json").string(), "file_hash",
+                            "the shards ran another version of " + m.scenario_file + " than the one there now");
+      }
+      std::unique_ptr<BaselineSummary> baseline;
+      if (!baseline_file.empty()) {
+        baseline = std::make_unique<BaselineSummary>(ReadBaselineSummary(baseline_file));
+        CheckBaselineIsOf(*baseline, scenario->info().kind, scenario->info().name);
+      }
+      sim::GlContext gl(sim::ParseGlBackend(gl_name), 1280, 1024);
+      RunContext context;
+      context.gl = &gl;
+      context.ci = m.ci;
+      scenario->Prepare(context);
+      SummaryOptions options;
+      options.command = command;
+      options.baseline = baseline.get();
+      OutputDir out(out_dir);
+      const ScenarioSummary r = MergeShards(*scenario, dirs, manifests, options, out);
+      out.Commit();
+      spdlog::info("[{}] {} shards, {} seeds merged: {} -> {}", r.scenario_name, dirs.size(), r.seeds.size(),
+                   Good(r) ? "PASS" : "FAIL", out_dir);
+      PrintTable({r});
+      PrintBaseline(r);
+      return Good(r) ? 0 : 1;
+    } catch (const sim::SceneError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    } catch (const ScenarioError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "testbed: internal error: " << e.what() << "\n";
+      return 3;
+    }
+  }
 
   std::vector<std::string> files;
   if (run->parsed() || dataset->parsed()) {
@@ -165,8 +407,6 @@ int main(int argc, char** argv) {
     }
   }
   const bool single = run->parsed() || dataset->parsed();
-  const std::string command = CommandLine(argc, argv);
-
   try {
     // Every file is loaded, its seeds chosen and its scene prepared before anything runs: a typo in the last
     // file costs seconds, not the whole suite, and bad input never leaves an output folder behind.
@@ -180,6 +420,16 @@ int main(int argc, char** argv) {
       }
       seed_lists.push_back(SelectSeeds(scenarios.back()->info(), ci, seeds, seed_spec));
     }
+    if (shard_from_env > 0) shard_spec = ShardFromEnv(files.front(), shard_from_env);
+    const bool sharded = !shard_spec.empty();
+    std::pair<int, int> shard;
+    if (sharded) {
+      shard = ParseShardSpec(files.front(), shard_spec);
+      if (out_dir.empty()) throw ScenarioError(files.front(), "--out", "a shard needs its own folder (--out SHARD_DIR)");
+      if (!baseline_file.empty()) {
+        throw ScenarioError(files.front(), "--baseline", "a shard has no summary: give --baseline to testbed merge");
+      }
+    }
     std::unique_ptr<BaselineSummary> baseline;
     if (!baseline_file.empty()) {
       baseline = std::make_unique<BaselineSummary>(ReadBaselineSummary(baseline_file));
@@ -191,6 +441,17 @@ int main(int argc, char** argv) {
     context.ci = ci;
     for (auto& s : scenarios) s->Prepare(context);
 
+    if (sharded) {
+      Scenario& scenario = *scenarios.front();
+      const ShardManifest manifest = MakeManifest(scenario, seed_lists.front(), shard.first, shard.second, ci,
+                                                  save_frames, gl_name);
+      RunShard(scenario, manifest, out_dir, "shard " + shard_spec + " ");
+      spdlog::info("[shard {} {}] done: {} {}s of {} in {} (testbed merge joins the shards)", shard_spec,
+                   scenario.info().name, manifest.slice.size(), scenario.info().seed_noun, manifest.seeds.size(),
+                   out_dir);
+      return 0;
+    }
+
     std::vector<ScenarioSummary> results;
     for (size_t i = 0; i < scenarios.size(); ++i) {
       const std::string& name = scenarios[i]->info().name;
@@ -201,7 +462,15 @@ int main(int argc, char** argv) {
       options.save_frames_every = save_frames;
       options.command = command;
       options.baseline = baseline.get();
-      results.push_back(RunScenario(*scenarios[i], options, out));
+      if (jobs > 1) {
+        WorkerOptions w{files[i], seed_lists[i], ci, save_frames, gl_name, log_level};
+        SummaryOptions summary_options;
+        summary_options.command = command;
+        summary_options.baseline = baseline.get();
+        results.push_back(RunInWorkers(*scenarios[i], w, jobs, summary_options, out));
+      } else {
+        results.push_back(RunScenario(*scenarios[i], options, out));
+      }
       const ScenarioSummary& r = results.back();
       spdlog::info("[{}] {} -> {}", name, Good(r) ? "PASS" : "FAIL", out.string());
       if (r.flaky && *r.flaky) {
@@ -220,6 +489,9 @@ int main(int argc, char** argv) {
   } catch (const ScenarioError& e) {
     std::cerr << e.what() << "\n";
     return 2;
+  } catch (const WorkerFailure& e) {
+    std::cerr << "testbed: " << e.what() << "\n";
+    return e.bad_input() ? 2 : 3;
   } catch (const std::exception& e) {
     // Not the user's input: a broken invariant or the system (GL, disk). Finished seeds stay in DIR.partial.
     std::cerr << "testbed: internal error: " << e.what() << "\n";

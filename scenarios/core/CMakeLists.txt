@@ -27,6 +27,8 @@ add_library(testbed_scenario_core STATIC
   src/statistics.cc
   src/metric_intervals.cc
   src/baseline.cc
+  src/seed_files.cc
+  src/shards.cc
   ${revision_cc}
 )
 add_dependencies(testbed_scenario_core testbed_build_revision)

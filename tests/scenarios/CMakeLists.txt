@@ -22,22 +22,22 @@ testbed_scenario_test(core result_files_test testbed::scenario_core testbed::rep
 testbed_scenario_test(core stated_calibration_test testbed::scenario_core)
 testbed_scenario_test(core statistics_test testbed::scenario_core)
 
-foreach(name config_test scoring_test runner_test report_page_test)
+foreach(name config_test scoring_test runner_test report_page_test seed_file_test)
   testbed_scenario_test(furniture ${name} testbed::furniture)
 endforeach()
 # Writes a report.html from synthetic runs, to look at the page without running a scenario.
 add_executable(furniture_report_demo ${CMAKE_CURRENT_SOURCE_DIR}/furniture/report_demo.cc)
 target_link_libraries(furniture_report_demo PRIVATE testbed::furniture testbed_warnings)
 
-foreach(name config_test scoring_test pooling_test report_page_test)
+foreach(name config_test scoring_test pooling_test report_page_test seed_file_test)
   testbed_scenario_test(wheelchair ${name} testbed::wheelchair)
 endforeach()
 
-foreach(name config_test export_test label_accuracy_page_test)
+foreach(name config_test export_test label_accuracy_page_test seed_file_test)
   testbed_scenario_test(dataset_cell ${name} testbed::dataset_cell opencv_imgproc opencv_imgcodecs)
 endforeach()
 
-foreach(name config_test behaviour_config_test behaviour_diagram_test)
+foreach(name config_test behaviour_config_test behaviour_diagram_test seed_file_test)
   testbed_scenario_test(mobile_manipulator ${name} testbed::mobile_manipulator)
 endforeach()
 # Writes the fetch-part behaviour's diagram with simulated runs to an HTML page, to look at it without a scenario.
@@ -55,6 +55,11 @@ add_test(NAME scenarios.cli_bad_input
 add_test(NAME scenarios.cli_baseline
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_baseline_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_baseline_scratch)
+
+# Shards (run --shard K/N), merge and --jobs end to end on the tiny furniture scenario: the same summary as one run.
+add_test(NAME scenarios.cli_parallel
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_parallel_scratch)
 
 # Blinding aimm/nav_dock's obstacle sensing (torso camera, lasers' marking) makes it fail: the avoidance is theirs.
 add_test(NAME scenario.mobile_manipulator.nav_dock_blind

@@ -8,8 +8,9 @@
 namespace scenarios {
 namespace fs = std::filesystem;
 
-OutputDir::OutputDir(fs::path final_dir) : final_(std::move(final_dir)), staging_(final_.string() + ".partial") {
-  fs::remove_all(staging_);
+OutputDir::OutputDir(fs::path final_dir, Staging staging)
+    : final_(std::move(final_dir)), staging_(final_.string() + ".partial") {
+  if (staging == Staging::kFresh) fs::remove_all(staging_);
   fs::create_directories(staging_);
 }
 

@@ -10,6 +10,8 @@
 #include "scenarios/core/metric_intervals.h"
 #include "scenarios/core/result_files.h"
 #include "scenarios/core/scenario_error.h"
+#include "scenarios/core/seed_files.h"
+#include "scenarios/core/text_format.h"
 
 namespace scenarios {
 namespace {
@@ -138,19 +140,46 @@ std::vector<int> SelectSeeds(const ScenarioInfo& info, bool ci, int count, const
   return seeds;
 }
 
-ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir) {
+std::vector<std::unique_ptr<SeedResult>> RunSeeds(Scenario& scenario, const SeedLoopOptions& options,
+                                                  const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
   const ScenarioInfo& info = scenario.info();
+  const std::string label = options.progress_prefix + info.name;
   const auto start = Clock::now();
-  OutputDir out(out_dir);
-  const std::string runs_jsonl = out.Path("runs.jsonl").string();
-  std::vector<std::unique_ptr<SeedResult>> results;
+  const std::string runs_jsonl = (dir / "runs.jsonl").string();
+  std::vector<std::unique_ptr<SeedResult>> results(options.seeds.size());
+  // Seeds a killed run finished: kept, and runs.jsonl rewritten from them (a kill between the seed file and the
+  // runs.jsonl line, or a rerun appending again, would otherwise leave a line missing or twice).
+  std::string kept_lines;
+  size_t kept = 0;
+  if (options.resume) {
+    for (size_t i = 0; i < options.seeds.size(); ++i) {
+      const fs::path file = SeedFilePath(dir, options.seeds[i]);
+      if (!fs::exists(file)) continue;
+      try {
+        results[i] = ReadSeedFile(scenario, file, options.seeds[i]);
+      } catch (const std::invalid_argument& e) {
+        // A file cut short by a kill cannot be: it is renamed into place whole. Anything else is rerun.
+        spdlog::warn("[{}] {} {}: {}; running it again", label, info.seed_noun, options.seeds[i], e.what());
+        continue;
+      }
+      kept_lines += RunRecordToJson(results[i]->record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+      ++kept;
+      spdlog::info("[{}] {} {} already done ({}), skipped", label, info.seed_noun, options.seeds[i], file.string());
+    }
+  }
+  fs::create_directories(dir);
+  WriteFileAtomically(runs_jsonl, kept_lines);
+  const size_t to_run = options.seeds.size() - kept;
+  size_t ran = 0;
   for (size_t i = 0; i < options.seeds.size(); ++i) {
+    if (results[i]) continue;
     const int seed = options.seeds[i];
     SeedContext context;
     context.seed = seed;
-    context.staging = out.staging();
-    context.save_frames_every = i == 0 ? options.save_frames_every : 0;
-    if (context.save_frames_every > 0) std::filesystem::create_directories(out.staging() / "frames");
+    context.staging = dir;
+    context.save_frames_every = seed == options.frames_seed ? options.save_frames_every : 0;
+    if (context.save_frames_every > 0) fs::create_directories(dir / "frames");
     const auto seed_start = Clock::now();
     std::unique_ptr<SeedResult> r;
     try {
@@ -164,21 +193,28 @@ ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const
       r->record.wall_s = SecondsSince(seed_start);
     }
     r->record.seed = seed;
+    WriteSeedFile(scenario, *r, dir);
     AppendRunJsonl(runs_jsonl, r->record);
+    ++ran;
     const double elapsed = SecondsSince(start);
-    const double remaining = elapsed / (i + 1) * (options.seeds.size() - i - 1);
+    const double remaining = elapsed / ran * (to_run - ran);
     const std::string headline = r->record.completed ? scenario.SeedHeadline(*r) : "";
-    spdlog::info("[{}] {} {} ({}/{}) {}{}  {:.1f} s; elapsed {}, about {} left", info.name, info.seed_noun, seed, i + 1,
+    spdlog::info("[{}] {} {} ({}/{}) {}{}  {:.1f} s; elapsed {}, about {} left", label, info.seed_noun, seed, i + 1,
                  options.seeds.size(), r->record.completed ? "done" : "FAILED: " + r->record.failure_reason,
                  headline.empty() ? "" : "  " + headline, r->record.wall_s, Duration(elapsed), Duration(remaining));
-    results.push_back(std::move(r));
+    results[i] = std::move(r);
   }
+  return results;
+}
 
-  std::vector<const SeedResult*> all;
+ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const SeedResult*>& all,
+                               const SummaryOptions& options, const OutputDir& out) {
+  const ScenarioInfo& info = scenario.info();
   std::vector<RunRecord> runs;
-  for (const auto& r : results) {
-    all.push_back(r.get());
+  std::string lines;
+  for (const SeedResult* r : all) {
     runs.push_back(r->record);
+    lines += RunRecordToJson(r->record).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   }
   ScenarioSummary summary;
   summary.kind = info.kind;
@@ -194,10 +230,30 @@ ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const
   summary.passed = verdict.passed;
   CheckFlaky(scenario, all, &summary);
   if (options.baseline) summary.baseline = CompareWithBaseline(*options.baseline, summary);
-  summary.wall_s = SecondsSince(start);
+  summary.wall_s = SecondsSince(options.start);
   scenario.WriteReport(summary, all, out);
+  // In seed-list order whoever ran the seeds; the same lines RunSeeds appended as they ended.
+  out.WriteFile("runs.jsonl", lines);
   WriteJUnit(out.Path("junit.xml").string(), summary, runs);
   WriteSummaryJson(out.Path("summary.json").string(), summary);
+  return summary;
+}
+
+ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir) {
+  SummaryOptions summary_options;
+  summary_options.start = Clock::now();
+  summary_options.seeds = options.seeds;
+  summary_options.command = options.command;
+  summary_options.baseline = options.baseline;
+  OutputDir out(out_dir);
+  SeedLoopOptions loop;
+  loop.seeds = options.seeds;
+  loop.frames_seed = options.seeds.empty() ? 0 : options.seeds.front();
+  loop.save_frames_every = options.save_frames_every;
+  const std::vector<std::unique_ptr<SeedResult>> results = RunSeeds(scenario, loop, out.staging());
+  std::vector<const SeedResult*> all;
+  for (const auto& r : results) all.push_back(r.get());
+  const ScenarioSummary summary = SummariseSeeds(scenario, all, summary_options, out);
   out.Commit();
   return summary;
 }

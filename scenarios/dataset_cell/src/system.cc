@@ -10,6 +10,7 @@
 #include "scenarios/dataset_cell/label_accuracy_page.h"
 #include "scenarios/dataset_cell/runner.h"
 #include "scenarios/dataset_cell/scoring.h"
+#include "scenarios/core/seed_files.h"
 #include "scenarios/reporting/format.h"
 
 namespace scenarios {
@@ -23,6 +24,17 @@ class DatasetCaseSeedResult : public SeedResult {
   DatasetCaseResult result;
   nlohmann::json case_json;  // the case's entry of label_accuracy.json
 };
+
+nlohmann::json NumberMapJson(const std::map<std::string, double>& m) {
+  nlohmann::json o = nlohmann::json::object();
+  for (const auto& [k, v] : m) o[k] = SavedNumber(v);
+  return o;
+}
+std::map<std::string, double> NumberMapFromJson(const nlohmann::json& j) {
+  std::map<std::string, double> m;
+  for (const auto& [k, v] : j.items()) m[k] = LoadedNumber(v);
+  return m;
+}
 
 nlohmann::json CaseJson(const DatasetCase& dc, const DatasetCaseResult& r, size_t viewpoints) {
   nlohmann::json j;
@@ -127,6 +139,67 @@ class DatasetCellScenario : public Scenario {
       for (const auto& [k, v] : d->result.overall) out[d->result.name + "." + k] = v;
     }
     return out;
+  }
+
+  nlohmann::json SaveSeed(const SeedResult& s) const override {
+    const auto& d = dynamic_cast<const DatasetCaseSeedResult&>(s);
+    const DatasetCaseResult& r = d.result;
+    nlohmann::json images = nlohmann::json::array(), parts = nlohmann::json::array(), criteria = nlohmann::json::array(),
+                   per_class = nlohmann::json::object();
+    for (const auto& e : r.images) {
+      images.push_back({e.part, e.view, SavedNumber(e.polar_deg), SavedNumber(e.azimuth_deg), e.labelled,
+                        SavedNumber(e.mask_iou), SavedNumber(e.bbox_iou), SavedNumber(e.trans_err_nominal_mm),
+                        SavedNumber(e.trans_err_refined_mm), SavedNumber(e.rot_err_deg), SavedNumber(e.box3d_iou),
+                        e.visible_px});
+    }
+    for (const auto& p : r.parts) {
+      parts.push_back({p.part, p.box_ok, SavedNumber(p.box3d_size_err_mm), SavedNumber(p.cloud_to_model_mm_mean),
+                       SavedNumber(p.cloud_to_model_mm_p95), SavedNumber(p.cloud_coverage), p.cloud_points,
+                       SavedNumber(p.acquisition_s), p.samples});
+    }
+    for (const auto& c : r.criteria) {
+      criteria.push_back({c.name, c.metric, c.op, SavedNumber(c.threshold), c.reference, SavedNumber(c.value), c.passed,
+                          SavedNumber(c.confidence), SavedNumber(c.bound)});
+    }
+    for (const auto& [k, m] : r.per_class) per_class[k] = NumberMapJson(m);
+    return {{"name", r.name}, {"completed", r.completed}, {"failure_reason", r.failure_reason}, {"images", images},
+            {"parts", parts}, {"overall", NumberMapJson(r.overall)}, {"per_class", per_class},
+            {"criteria", criteria}, {"passed", r.passed}, {"thumbnails", r.thumbnails},
+            {"wall_s", SavedNumber(r.wall_s)}, {"case_json", d.case_json}};
+  }
+
+  std::unique_ptr<SeedResult> LoadSeed(const nlohmann::json& j) const override {
+    auto d = std::make_unique<DatasetCaseSeedResult>();
+    DatasetCaseResult& r = d->result;
+    try {
+      r.name = j.at("name").get<std::string>();
+      r.completed = j.at("completed").get<bool>();
+      r.failure_reason = j.at("failure_reason").get<std::string>();
+      for (const auto& e : j.at("images")) {
+        r.images.push_back({e.at(0).get<std::string>(), e.at(1).get<int>(), LoadedNumber(e.at(2)), LoadedNumber(e.at(3)),
+                            e.at(4).get<bool>(), LoadedNumber(e.at(5)), LoadedNumber(e.at(6)), LoadedNumber(e.at(7)),
+                            LoadedNumber(e.at(8)), LoadedNumber(e.at(9)), LoadedNumber(e.at(10)), e.at(11).get<int>()});
+      }
+      for (const auto& p : j.at("parts")) {
+        r.parts.push_back({p.at(0).get<std::string>(), p.at(1).get<bool>(), LoadedNumber(p.at(2)), LoadedNumber(p.at(3)),
+                           LoadedNumber(p.at(4)), LoadedNumber(p.at(5)), p.at(6).get<int>(), LoadedNumber(p.at(7)),
+                           p.at(8).get<int>()});
+      }
+      r.overall = NumberMapFromJson(j.at("overall"));
+      for (const auto& [k, m] : j.at("per_class").items()) r.per_class[k] = NumberMapFromJson(m);
+      for (const auto& c : j.at("criteria")) {
+        r.criteria.push_back({c.at(0).get<std::string>(), c.at(1).get<std::string>(), c.at(2).get<std::string>(),
+                              LoadedNumber(c.at(3)), c.at(4).get<std::string>(), LoadedNumber(c.at(5)),
+                              c.at(6).get<bool>(), LoadedNumber(c.at(7)), LoadedNumber(c.at(8))});
+      }
+      r.passed = j.at("passed").get<bool>();
+      r.thumbnails = j.at("thumbnails");
+      r.wall_s = LoadedNumber(j.at("wall_s"));
+      d->case_json = j.at("case_json");
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(std::string("dataset case: ") + e.what());
+    }
+    return d;
   }
 
   std::string SeedHeadline(const SeedResult& s) const override {

@@ -13,6 +13,7 @@
 #include "scenarios/furniture/report_page.h"
 #include "scenarios/furniture/runner.h"
 #include "scenarios/furniture/scoring.h"
+#include "scenarios/core/seed_files.h"
 #include "scenarios/reporting/tum.h"
 
 namespace scenarios {
@@ -25,6 +26,11 @@ class FurnitureSeedResult : public SeedResult {
   std::vector<ObjectTrajectory> objects;
   std::string scene_svg;
 };
+
+nlohmann::json PoseJson(const common::PlanarPose& p) { return {SavedNumber(p.x), SavedNumber(p.y), SavedNumber(p.yaw)}; }
+common::PlanarPose PoseFromJson(const nlohmann::json& j) {
+  return {LoadedNumber(j.at(0)), LoadedNumber(j.at(1)), LoadedNumber(j.at(2))};
+}
 
 // Every k-th camera frame of the first seed with the detections drawn, for looking at what the detector saw:
 // colour with keypoints (green: an instance's keypoints, red: its class label), and depth.
@@ -95,6 +101,43 @@ class FurnitureScenario : public Scenario {
       runs.push_back(std::move(r));
     }
     WriteFurnitureReportHtml(out.Path("report.html").string(), summary, runs);
+  }
+
+  nlohmann::json SaveSeed(const SeedResult& result) const override {
+    const auto& f = dynamic_cast<const FurnitureSeedResult&>(result);
+    nlohmann::json objects = nlohmann::json::array();
+    for (const ObjectTrajectory& o : f.objects) {
+      nlohmann::json gt = nlohmann::json::array(), est = nlohmann::json::array();
+      for (const auto& p : o.ground_truth) gt.push_back(PoseJson(p));
+      for (const auto& p : o.estimate) est.push_back(PoseJson(p));
+      objects.push_back({{"object_name", o.object_name}, {"class_name", o.class_name}, {"mobile", o.mobile},
+                         {"t", SavedNumbers(o.t)}, {"ground_truth", gt}, {"estimate", est},
+                         {"estimate_valid", std::vector<bool>(o.estimate_valid)},
+                         {"goal", o.goal ? PoseJson(*o.goal) : nlohmann::json()}});
+    }
+    return {{"objects", objects}, {"scene_svg", f.scene_svg}};
+  }
+
+  std::unique_ptr<SeedResult> LoadSeed(const nlohmann::json& j) const override {
+    auto f = std::make_unique<FurnitureSeedResult>();
+    try {
+      for (const auto& o : j.at("objects")) {
+        ObjectTrajectory t;
+        t.object_name = o.at("object_name").get<std::string>();
+        t.class_name = o.at("class_name").get<std::string>();
+        t.mobile = o.at("mobile").get<bool>();
+        t.t = LoadedNumbers(o.at("t"));
+        for (const auto& p : o.at("ground_truth")) t.ground_truth.push_back(PoseFromJson(p));
+        for (const auto& p : o.at("estimate")) t.estimate.push_back(PoseFromJson(p));
+        t.estimate_valid = o.at("estimate_valid").get<std::vector<bool>>();
+        if (!o.at("goal").is_null()) t.goal = PoseFromJson(o.at("goal"));
+        f->objects.push_back(std::move(t));
+      }
+      f->scene_svg = j.at("scene_svg").get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(std::string("furniture seed: ") + e.what());
+    }
+    return f;
   }
 
   std::string SeedHeadline(const SeedResult& r) const override {

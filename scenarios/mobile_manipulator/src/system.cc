@@ -17,6 +17,7 @@
 #include "scenarios/mobile_manipulator/report_page.h"
 #include "scenarios/mobile_manipulator/runner.h"
 #include "scenarios/mobile_manipulator/scoring.h"
+#include "scenarios/core/seed_files.h"
 #include "scenarios/reporting/format.h"
 #include "scenarios/reporting/tum.h"
 
@@ -24,6 +25,33 @@ namespace scenarios {
 namespace {
 
 namespace fs = std::filesystem;
+
+using nlohmann::json;
+
+json PoseJson(const common::PlanarPose& p) { return {SavedNumber(p.x), SavedNumber(p.y), SavedNumber(p.yaw)}; }
+common::PlanarPose PoseFromJson(const json& j) { return {LoadedNumber(j.at(0)), LoadedNumber(j.at(1)), LoadedNumber(j.at(2))}; }
+json PosesJson(const std::vector<common::PlanarPose>& v) {
+  json a = json::array();
+  for (const auto& p : v) a.push_back(PoseJson(p));
+  return a;
+}
+std::vector<common::PlanarPose> PosesFromJson(const json& j) {
+  std::vector<common::PlanarPose> v;
+  for (const auto& p : j) v.push_back(PoseFromJson(p));
+  return v;
+}
+json PointJson(const Eigen::Vector2d& p) { return {SavedNumber(p.x()), SavedNumber(p.y())}; }
+Eigen::Vector2d PointFromJson(const json& j) { return {LoadedNumber(j.at(0)), LoadedNumber(j.at(1))}; }
+json PointsJson(const std::vector<Eigen::Vector2d>& v) {
+  json a = json::array();
+  for (const auto& p : v) a.push_back(PointJson(p));
+  return a;
+}
+std::vector<Eigen::Vector2d> PointsFromJson(const json& j) {
+  std::vector<Eigen::Vector2d> v;
+  for (const auto& p : j) v.push_back(PointFromJson(p));
+  return v;
+}
 
 // Saves every k-th docking camera frame with the detected marker outlined and the law's state, and every frame of the
 // other cameras (with the estimate's input beside an estimate frame).
@@ -96,6 +124,80 @@ class MobileManipulatorScenario : public Scenario {
       it = calibration_metric == hand_eye ? std::next(it) : pooled.erase(it);
     }
     return pooled;
+  }
+
+  json SaveSeed(const SeedResult& result) const override {
+    const auto& r = dynamic_cast<const MobileManipulatorSeedResult&>(result);
+    json obstacles = json::array(), replanned = json::array(), steps = json::array();
+    for (const auto& o : r.obstacles) {
+      json corners = json::array();
+      for (const auto& c : o.corners_world) corners.push_back(PointJson(c));
+      obstacles.push_back({{"model", o.model}, {"pose", PoseJson(o.pose)}, {"half_extents", PointJson(o.half_extents)},
+                           {"center", PointJson(o.center)}, {"corners_world", corners}});
+    }
+    for (const auto& path : r.replanned_paths) replanned.push_back(PointsJson(path));
+    for (const auto& st : r.behaviour_trace.steps) {
+      steps.push_back({st.state, st.skill, st.outcome, st.entry, SavedNumber(st.t_start_s), SavedNumber(st.t_end_s)});
+    }
+    return {{"cell", {SavedNumber(r.cell.attack_angle_rad), SavedNumber(r.cell.distance_m), r.cell.repeat,
+                      r.cell.in_reference_failure_region}},
+            {"outcome", r.outcome}, {"success", r.success}, {"t", SavedNumbers(r.t)}, {"truth", PosesJson(r.truth)},
+            {"marker_seen", std::vector<bool>(r.marker_seen)}, {"start", PoseJson(r.start)},
+            {"final_pose", PoseJson(r.final_pose)}, {"docked_pose", PoseJson(r.docked_pose)},
+            {"predock_goal", PoseJson(r.predock_goal)}, {"planned_path", PointsJson(r.planned_path)},
+            {"nav_truth", PosesJson(r.nav_truth)}, {"nav_estimate", PosesJson(r.nav_estimate)},
+            {"nav_success", r.nav_success}, {"obstacles", obstacles}, {"obstacle_route", PointsJson(r.obstacle_route)},
+            {"replanned_paths", replanned}, {"marked_obstacle_points", PointsJson(r.marked_obstacle_points)},
+            {"report", r.report}, {"part", r.part},
+            {"behaviour_trace", {{"steps", steps}, {"outcome", r.behaviour_trace.outcome},
+                                 {"failed_state", r.behaviour_trace.failed_state}, {"reason", r.behaviour_trace.reason}}}};
+  }
+
+  std::unique_ptr<SeedResult> LoadSeed(const json& j) const override {
+    auto r = std::make_unique<MobileManipulatorSeedResult>();
+    try {
+      const json& cell = j.at("cell");
+      r->cell = {LoadedNumber(cell.at(0)), LoadedNumber(cell.at(1)), cell.at(2).get<int>(), cell.at(3).get<bool>()};
+      r->outcome = j.at("outcome").get<std::string>();
+      r->success = j.at("success").get<bool>();
+      r->t = LoadedNumbers(j.at("t"));
+      r->truth = PosesFromJson(j.at("truth"));
+      r->marker_seen = j.at("marker_seen").get<std::vector<bool>>();
+      r->start = PoseFromJson(j.at("start"));
+      r->final_pose = PoseFromJson(j.at("final_pose"));
+      r->docked_pose = PoseFromJson(j.at("docked_pose"));
+      r->predock_goal = PoseFromJson(j.at("predock_goal"));
+      r->planned_path = PointsFromJson(j.at("planned_path"));
+      r->nav_truth = PosesFromJson(j.at("nav_truth"));
+      r->nav_estimate = PosesFromJson(j.at("nav_estimate"));
+      r->nav_success = j.at("nav_success").get<bool>();
+      for (const auto& o : j.at("obstacles")) {
+        MobileManipulatorSeedResult::PlacedObstacle p;
+        p.model = o.at("model").get<std::string>();
+        p.pose = PoseFromJson(o.at("pose"));
+        p.half_extents = PointFromJson(o.at("half_extents"));
+        p.center = PointFromJson(o.at("center"));
+        for (size_t i = 0; i < p.corners_world.size(); ++i) p.corners_world[i] = PointFromJson(o.at("corners_world").at(i));
+        r->obstacles.push_back(p);
+      }
+      r->obstacle_route = PointsFromJson(j.at("obstacle_route"));
+      for (const auto& path : j.at("replanned_paths")) r->replanned_paths.push_back(PointsFromJson(path));
+      r->marked_obstacle_points = PointsFromJson(j.at("marked_obstacle_points"));
+      r->report = j.at("report");
+      r->part = j.at("part").get<std::string>();
+      const json& trace = j.at("behaviour_trace");
+      for (const auto& st : trace.at("steps")) {
+        r->behaviour_trace.steps.push_back({st.at(0).get<std::string>(), st.at(1).get<std::string>(),
+                                            st.at(2).get<std::string>(), st.at(3).get<int>(), LoadedNumber(st.at(4)),
+                                            LoadedNumber(st.at(5))});
+      }
+      r->behaviour_trace.outcome = trace.at("outcome").get<std::string>();
+      r->behaviour_trace.failed_state = trace.at("failed_state").get<std::string>();
+      r->behaviour_trace.reason = trace.at("reason").get<std::string>();
+    } catch (const json::exception& e) {
+      throw std::invalid_argument(std::string("mobile manipulator seed: ") + e.what());
+    }
+    return r;
   }
 
   std::string SeedHeadline(const SeedResult& result) const override {

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "scenarios/core/seed_files.h"
 #include "scenarios/reporting/format.h"
 #include "scenarios/reporting/tum.h"
 #include "scenarios/wheelchair/mot_challenge.h"
@@ -28,6 +29,54 @@ nlohmann::json StatsJson(const DepthErrorStats& s) {
           {"std_cm", NumberOrNull(s.std_cm)}, {"median_pct", NumberOrNull(s.median_pct)},
           {"mean_pct", NumberOrNull(s.mean_pct)}, {"std_pct", NumberOrNull(s.std_pct)},
           {"mean_true_m", NumberOrNull(s.mean_true_m)}, {"signed_mean_cm", NumberOrNull(s.signed_mean_cm)}};
+}
+
+using nlohmann::json;
+
+json PoseJson(const common::PlanarPose& p) { return {SavedNumber(p.x), SavedNumber(p.y), SavedNumber(p.yaw)}; }
+common::PlanarPose PoseFromJson(const json& j) { return {LoadedNumber(j.at(0)), LoadedNumber(j.at(1)), LoadedNumber(j.at(2))}; }
+json PosesJson(const std::vector<common::PlanarPose>& v) {
+  json a = json::array();
+  for (const auto& p : v) a.push_back(PoseJson(p));
+  return a;
+}
+std::vector<common::PlanarPose> PosesFromJson(const json& j) {
+  std::vector<common::PlanarPose> v;
+  for (const auto& p : j) v.push_back(PoseFromJson(p));
+  return v;
+}
+json BoxJson(const perception::BoxDetection& b) {
+  return {b.class_name, SavedNumber(b.score), SavedNumber(b.x), SavedNumber(b.y), SavedNumber(b.width), SavedNumber(b.height)};
+}
+perception::BoxDetection BoxFromJson(const json& j) {
+  perception::BoxDetection b;
+  b.class_name = j.at(0).get<std::string>();
+  b.score = LoadedNumber(j.at(1));
+  b.x = LoadedNumber(j.at(2));
+  b.y = LoadedNumber(j.at(3));
+  b.width = LoadedNumber(j.at(4));
+  b.height = LoadedNumber(j.at(5));
+  return b;
+}
+json TruthJson(const std::vector<TruthBox>& v) {
+  json a = json::array();
+  for (const auto& t : v) a.push_back({t.object_id, t.class_name, BoxJson(t.box), SavedNumber(t.distance_m)});
+  return a;
+}
+std::vector<TruthBox> TruthFromJson(const json& j) {
+  std::vector<TruthBox> v;
+  for (const auto& t : j) v.push_back({t.at(0).get<int>(), t.at(1).get<std::string>(), BoxFromJson(t.at(2)), LoadedNumber(t.at(3))});
+  return v;
+}
+json NumberMapJson(const std::map<std::string, double>& m) {
+  json o = json::object();
+  for (const auto& [k, v] : m) o[k] = SavedNumber(v);
+  return o;
+}
+std::map<std::string, double> NumberMapFromJson(const json& j) {
+  std::map<std::string, double> m;
+  for (const auto& [k, v] : j.items()) m[k] = LoadedNumber(v);
+  return m;
 }
 
 // Saves every k-th frame with the detections (thin) and the confirmed tracks (thick, with ids) drawn.
@@ -108,6 +157,88 @@ class WheelchairScenario : public Scenario {
 
   std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
     return PoolWheelchairMetrics(Wheelchair(completed));
+  }
+
+  json SaveSeed(const SeedResult& result) const override {
+    const auto& r = dynamic_cast<const WheelchairSeedResult&>(result);
+    json frames = json::array(), mot = json::array(), depth = json::array(), objects = json::array();
+    for (const auto& f : r.detection_frames) {
+      json d = json::array();
+      for (const auto& b : f.detections) d.push_back(BoxJson(b));
+      frames.push_back({{"truth", TruthJson(f.truth)}, {"detections", d}});
+    }
+    for (const auto& f : r.mot_frames) {
+      json h = json::array();
+      for (const auto& x : f.hypotheses) h.push_back({x.track_id, x.class_name, BoxJson(x.box)});
+      mot.push_back({{"truth", TruthJson(f.truth)}, {"hypotheses", h}});
+    }
+    for (const auto& d : r.depth_samples) {
+      depth.push_back({d.class_name, SavedNumber(d.true_m), SavedNumber(d.median_m), SavedNumber(d.centre_m), d.seed,
+                       SavedNumber(d.t)});
+    }
+    for (const auto& o : r.map.objects) {
+      objects.push_back({o.name, o.class_name, o.expected, o.mapped, o.entry_id, SavedNumber(o.error_m),
+                         SavedNumber(o.horizontal_error_m)});
+    }
+    const json map = {{"objects", objects}, {"phantom_entry_ids", r.map.phantom_entry_ids},
+                      {"expected", r.map.expected}, {"mapped_expected", r.map.mapped_expected},
+                      {"missed", r.map.missed}, {"phantoms", r.map.phantoms},
+                      {"error_mean_m", NumberMapJson(r.map.error_mean_m)}, {"error_max_m", NumberMapJson(r.map.error_max_m)}};
+    return {{"detection_frames", frames}, {"mot_frames", mot}, {"mot_sequences", r.mot_sequences},
+            {"depth_samples", depth}, {"map", map}, {"map_phantoms_by_class", r.map_phantoms_by_class},
+            {"report", r.report}, {"t", SavedNumbers(r.t)}, {"truth", PosesJson(r.truth)},
+            {"t265", PosesJson(r.t265)}, {"wheel", PosesJson(r.wheel)}};
+  }
+
+  std::unique_ptr<SeedResult> LoadSeed(const json& j) const override {
+    auto r = std::make_unique<WheelchairSeedResult>();
+    try {
+      for (const auto& f : j.at("detection_frames")) {
+        DetectionFrame d;
+        d.truth = TruthFromJson(f.at("truth"));
+        for (const auto& b : f.at("detections")) d.detections.push_back(BoxFromJson(b));
+        r->detection_frames.push_back(std::move(d));
+      }
+      for (const auto& f : j.at("mot_frames")) {
+        MotFrame m;
+        m.truth = TruthFromJson(f.at("truth"));
+        for (const auto& h : f.at("hypotheses")) m.hypotheses.push_back({h.at(0).get<int>(), h.at(1).get<std::string>(), BoxFromJson(h.at(2))});
+        r->mot_frames.push_back(std::move(m));
+      }
+      r->mot_sequences = j.at("mot_sequences").get<std::vector<std::string>>();
+      for (const auto& d : j.at("depth_samples")) {
+        r->depth_samples.push_back({d.at(0).get<std::string>(), LoadedNumber(d.at(1)), LoadedNumber(d.at(2)),
+                                    LoadedNumber(d.at(3)), d.at(4).get<int>(), LoadedNumber(d.at(5))});
+      }
+      const json& map = j.at("map");
+      for (const auto& o : map.at("objects")) {
+        MapObjectError e;
+        e.name = o.at(0).get<std::string>();
+        e.class_name = o.at(1).get<std::string>();
+        e.expected = o.at(2).get<bool>();
+        e.mapped = o.at(3).get<bool>();
+        e.entry_id = o.at(4).get<int>();
+        e.error_m = LoadedNumber(o.at(5));
+        e.horizontal_error_m = LoadedNumber(o.at(6));
+        r->map.objects.push_back(e);
+      }
+      r->map.phantom_entry_ids = map.at("phantom_entry_ids").get<std::vector<int>>();
+      r->map.expected = map.at("expected").get<int>();
+      r->map.mapped_expected = map.at("mapped_expected").get<int>();
+      r->map.missed = map.at("missed").get<int>();
+      r->map.phantoms = map.at("phantoms").get<int>();
+      r->map.error_mean_m = NumberMapFromJson(map.at("error_mean_m"));
+      r->map.error_max_m = NumberMapFromJson(map.at("error_max_m"));
+      r->map_phantoms_by_class = j.at("map_phantoms_by_class").get<std::map<std::string, int>>();
+      r->report = j.at("report");
+      r->t = LoadedNumbers(j.at("t"));
+      r->truth = PosesFromJson(j.at("truth"));
+      r->t265 = PosesFromJson(j.at("t265"));
+      r->wheel = PosesFromJson(j.at("wheel"));
+    } catch (const json::exception& e) {
+      throw std::invalid_argument(std::string("wheelchair seed: ") + e.what());
+    }
+    return r;
   }
 
   std::string SeedHeadline(const SeedResult& result) const override {

@@ -3,7 +3,9 @@
 // registry's errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <typeinfo>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -20,6 +22,8 @@
 #include "scenarios/core/output_dir.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/scenario_runner.h"
+#include "scenarios/core/seed_files.h"
+#include "scenarios/core/shards.h"
 #include "scenarios/core/statistics.h"
 #include "scenarios/core/system_registry.h"
 #include "test_support/scenario_output_files.h"
@@ -89,6 +93,15 @@ class FakeScenario : public Scenario {
                    const OutputDir& out) const override {
     reported_seeds = seeds.size();
     out.WriteFile("report.html", "<p>" + summary.scenario_name + "</p>");
+  }
+
+  nlohmann::json SaveSeed(const SeedResult& r) const override {
+    return {{"payload", dynamic_cast<const FakeSeed&>(r).payload}};
+  }
+  std::unique_ptr<SeedResult> LoadSeed(const nlohmann::json& j) const override {
+    auto r = std::make_unique<FakeSeed>();
+    r->payload = j.at("payload").get<double>();
+    return r;
   }
 
   ScenarioInfo& mutable_info() { return info_; }
@@ -346,6 +359,147 @@ class FakeSystem : public ScenarioSystem {
   std::unique_ptr<Scenario> Load(const std::string&) const override { return std::make_unique<FakeScenario>(); }
   MetricCatalogue Metrics() const override { return {}; }
 };
+
+// The fake's file: shards hash the scenario file they ran.
+std::string FakeFile(const std::string& name) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("scenario_core_test_" + name + ".yaml");
+  std::ofstream(p) << "kind: fake\n";
+  return p.string();
+}
+
+// summary.json without what depends on the clock or the command.
+nlohmann::json Comparable(const fs::path& dir) {
+  nlohmann::json j = nlohmann::json::parse(ReadFile((dir / "summary.json").string()));
+  j.erase("wall_s");
+  j.erase("command");
+  return j;
+}
+
+TEST(Shards, TwoShardsMergedSummariseAsTheUnsplitRun) {
+  const std::string file = FakeFile("merge");
+  FakeScenario whole;
+  whole.mutable_info().file = file;
+  whole.fail_on = 2;
+  whole.throw_on = 3;  // a plain SeedResult: saved by the core alone
+  RunOptions options;
+  options.seeds = {1, 2, 3, 4, 5};
+  const fs::path unsplit = Scratch("unsplit");
+  RunScenario(whole, options, unsplit);
+  EXPECT_TRUE(fs::exists(unsplit / "seeds" / "4.json"));
+
+  std::vector<fs::path> dirs;
+  for (int k = 0; k < 2; ++k) {
+    FakeScenario part;
+    part.mutable_info().file = file;
+    part.fail_on = 2;
+    part.throw_on = 3;
+    dirs.push_back(Scratch("shard" + std::to_string(k)));
+    RunShard(part, MakeManifest(part, options.seeds, k, 2, false, 0, "osmesa"), dirs.back());
+    EXPECT_EQ(part.ran, k == 0 ? (std::vector<int>{1, 3, 5}) : (std::vector<int>{2, 4}));
+    EXPECT_TRUE(ReadManifest(dirs.back()).done);
+  }
+  FakeScenario merger;
+  merger.mutable_info().file = file;
+  const fs::path merged = Scratch("merged");
+  OutputDir out(merged);
+  MergeShards(merger, dirs, CheckShards(dirs), SummaryOptions{}, out);
+  out.Commit();
+  EXPECT_TRUE(merger.ran.empty());  // loaded, not run
+  EXPECT_EQ(Comparable(merged), Comparable(unsplit));
+  EXPECT_EQ(Comparable(merged)["metrics"]["payload_sum"], 1 + 4 + 5);  // the system's pooling saw loaded payloads
+  EXPECT_EQ(Lines(ReadFile((merged / "runs.jsonl").string())).size(), 5u);
+  EXPECT_TRUE(fs::exists(merged / "seed4.txt"));  // a seed's own file, carried over from its shard
+  // The junit files agree but for times.
+  const auto untimed = [](std::string x) {
+    for (size_t p; (p = x.find("time=\"")) != std::string::npos;) x.erase(p, x.find('"', p + 6) + 1 - p);
+    return x;
+  };
+  EXPECT_EQ(untimed(ReadFile((merged / "junit.xml").string())), untimed(ReadFile((unsplit / "junit.xml").string())));
+}
+
+TEST(Shards, ARerunSkipsFinishedSeedsAndKeepsRunsJsonlFreeOfDuplicates) {
+  const std::string file = FakeFile("resume");
+  const fs::path dir = Scratch("resume");
+  FakeScenario first;
+  first.mutable_info().file = file;
+  const ShardManifest m = MakeManifest(first, {1, 2, 3, 4}, 0, 1, false, 0, "osmesa");
+  RunShard(first, m, dir);
+  EXPECT_EQ(first.ran, (std::vector<int>{1, 2, 3, 4}));
+  // A kill after seed 2: its later seeds' files gone, the manifest not done.
+  fs::remove(SeedFilePath(dir, 3));
+  fs::remove(SeedFilePath(dir, 4));
+  ShardManifest killed = m;
+  killed.done = false;
+  std::ofstream(dir / "manifest.json") << ManifestToJson(killed).dump();
+  FakeScenario again;
+  again.mutable_info().file = file;
+  RunShard(again, m, dir);
+  EXPECT_EQ(again.ran, (std::vector<int>{3, 4}));
+  FakeScenario third;
+  third.mutable_info().file = file;
+  RunShard(third, m, dir);
+  EXPECT_TRUE(third.ran.empty());
+  const std::vector<std::string> lines = Lines(ReadFile((dir / "runs.jsonl").string()));
+  ASSERT_EQ(lines.size(), 4u);
+  for (int s = 1; s <= 4; ++s) EXPECT_EQ(nlohmann::json::parse(lines[s - 1])["seed"], s);
+}
+
+TEST(Shards, AMismatchingManifestAMissingShardAndADuplicateAreBadInputNamed) {
+  const std::string file = FakeFile("bad");
+  FakeScenario s;
+  s.mutable_info().file = file;
+  const fs::path d0 = Scratch("bad0"), d1 = Scratch("bad1");
+  RunShard(s, MakeManifest(s, {1, 2, 3}, 0, 2, false, 0, "osmesa"), d0);
+  try {  // the same folder for other seeds
+    RunShard(s, MakeManifest(s, {1, 2, 3, 4}, 0, 2, false, 0, "osmesa"), d0);
+    ADD_FAILURE() << "reran a shard of other seeds into the same folder";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "seeds");
+    EXPECT_EQ(e.file(), (d0 / "manifest.json").string());
+  }
+  try {  // --ci changes results
+    RunShard(s, MakeManifest(s, {1, 2, 3}, 0, 2, true, 0, "osmesa"), d0);
+    ADD_FAILURE() << "reran a shard with other options into the same folder";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.field(), "ci");
+  }
+  try {
+    CheckShards({d0});
+    ADD_FAILURE() << "merged without shard 1/2";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed 2 is missing"), std::string::npos) << e.what();
+  }
+  fs::copy(d0, d1, fs::copy_options::recursive);
+  try {
+    CheckShards({d0, d1});
+    ADD_FAILURE() << "merged shard 0/2 twice";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), d1.string());
+    EXPECT_NE(std::string(e.what()).find("seed 1"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseShardSpec(file, "2/2"), ScenarioError);
+  EXPECT_THROW(ParseShardSpec(file, "1/2x"), ScenarioError);
+  EXPECT_EQ(ParseShardSpec(file, "1/3"), std::make_pair(1, 3));
+}
+
+TEST(SeedFiles, NanAndShortestDoublesRoundTrip) {
+  FakeScenario s;
+  FakeSeed r;
+  r.payload = 0.1 + 0.2;
+  r.record.seed = 7;
+  r.record.completed = true;
+  r.record.metrics = {{"a", std::nan("")}, {"b", 1.0 / 3.0}, {"c", -0.0}, {"d", 1e-300}};
+  const nlohmann::json j = SeedResultToJson(s, r);
+  const auto back = SeedResultFromJson(s, nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(SeedResultToJson(s, *back).dump(), j.dump());
+  EXPECT_TRUE(std::isnan(back->record.metrics.at("a")));
+  EXPECT_EQ(back->record.metrics.at("b"), 1.0 / 3.0);
+  EXPECT_EQ(dynamic_cast<const FakeSeed&>(*back).payload, 0.1 + 0.2);
+  SeedResult plain;  // a seed that threw
+  plain.record.seed = 3;
+  EXPECT_TRUE(SeedResultToJson(s, plain)["system"].is_null());
+  EXPECT_EQ(typeid(*SeedResultFromJson(s, SeedResultToJson(s, plain))), typeid(SeedResult));
+}
 
 TEST(SystemRegistry, KindSelectsTheSystemAndBadKindsAreNamed) {
   SystemRegistry r;

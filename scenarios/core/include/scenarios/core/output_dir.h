@@ -10,8 +10,11 @@ namespace scenarios {
 
 class OutputDir {
  public:
-  // Removes a stale DIR.partial from an earlier crashed run and creates a new one.
-  explicit OutputDir(std::filesystem::path final_dir);
+  enum class Staging {
+    kFresh,  // remove a stale DIR.partial from an earlier crashed run and create a new one
+    kKeep,   // keep what an earlier run left in DIR.partial (--jobs: its shards resume)
+  };
+  explicit OutputDir(std::filesystem::path final_dir, Staging staging = Staging::kFresh);
 
   const std::filesystem::path& final_dir() const { return final_; }
   const std::filesystem::path& staging() const { return staging_; }

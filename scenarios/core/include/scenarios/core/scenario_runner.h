@@ -2,11 +2,13 @@
 // append its record to runs.jsonl and log a progress line; then pool the seeds by the catalogue and the
 // system's PoolSeeds, make the rates' and means' intervals, evaluate the criteria (plus runs_completed >= 1), check
 // them for flakiness on the odd and even seeds, compare with a baseline if given, and write summary.json, junit.xml
-// and the system's report into DIR.partial, renamed to DIR at the end. Sequential today; every seed is
-// independent, so a later change can hand seeds to other processes and merge their records.
+// and the system's report into DIR.partial, renamed to DIR at the end. The two halves are separate (RunSeeds,
+// SummariseSeeds) so that seeds run in other processes (scenarios/core/shards.h) summarise exactly as these do.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,7 +29,34 @@ struct RunOptions {
 // malformed spec or a seed beyond the scenario's max_seed.
 std::vector<int> SelectSeeds(const ScenarioInfo& info, bool ci, int count, const std::string& seed_spec);
 
-// Runs the seeds into `out_dir` (staged) and returns the summary that was written. Throws only for errors of
+// The first half: runs `seeds` into `dir` (a staging folder or a shard's folder), each seed's result written to
+// DIR/seeds/<seed>.json as soon as it ends and its record appended to DIR/runs.jsonl, with a progress line per seed.
+// With `resume`, a seed whose seeds/<seed>.json is complete is loaded instead of run (logged as skipped) and
+// runs.jsonl is first rewritten from those, so that it never holds a seed twice. Returns every seed's result, in
+// the order of `seeds`.
+struct SeedLoopOptions {
+  std::vector<int> seeds;
+  int frames_seed = 0;  // the seed that saves frames (the first of the whole run, wherever it runs); 0: none
+  int save_frames_every = 0;
+  bool resume = false;
+  std::string progress_prefix;  // before the scenario name on progress lines, e.g. "shard 1/2 "
+};
+std::vector<std::unique_ptr<SeedResult>> RunSeeds(Scenario& scenario, const SeedLoopOptions& options,
+                                                  const std::filesystem::path& dir);
+
+// The second half: pools `results` (every seed of the run, in seed-list order), makes the intervals, evaluates the
+// criteria, checks flakiness, compares with the baseline, and writes the report, summary.json, junit.xml and
+// runs.jsonl (rewritten from the results, in order) into `out`'s staging folder. Does not commit `out`.
+struct SummaryOptions {
+  std::vector<int> seeds;
+  std::string command;
+  const BaselineSummary* baseline = nullptr;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for wall_s
+};
+ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const SeedResult*>& results,
+                               const SummaryOptions& options, const OutputDir& out);
+
+// Both halves: runs the seeds into `out_dir` (staged) and returns the summary that was written. Throws only for errors of
 // the outputs themselves (disk); a seed's failure is a failed seed.
 ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const std::filesystem::path& out_dir);
 

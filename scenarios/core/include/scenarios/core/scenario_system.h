@@ -9,8 +9,9 @@
 //   Scenario::RunSeed           one seed, start to end, independent of every other seed
 //   Scenario::PoolSeeds         the metrics that pool from raw records rather than per-seed numbers
 //   Scenario::WriteReport       its report page(s) into the staged output folder
+//   Scenario::SaveSeed/LoadSeed what its SeedResult keeps beyond the record, as JSON, exactly (seeds/<seed>.json)
 // Seeds depend on nothing but their number (scenarios/core/stream_seed.h), so the core can run any subset, in
-// any order, and later in other processes.
+// any order, in other processes (shards, --jobs), and summarise their saved results as if it had run them.
 #pragma once
 
 #include <filesystem>
@@ -18,6 +19,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/metric_catalogue.h"
@@ -88,6 +91,14 @@ class Scenario {
                            const OutputDir& out) const = 0;
   // The numbers a progress line shows for a finished seed, e.g. "ate_mean x 0.012 m y 0.017 m". Default: none.
   virtual std::string SeedHeadline(const SeedResult& result) const;
+  // What the system's derived SeedResult keeps for PoolSeeds and WriteReport (trajectories, detection frames,
+  // ...), beside the record that the core saves itself (RunRecordToJson), and its inverse. Exact: doubles as JSON
+  // numbers (nlohmann writes the shortest form that reads back to the same double), NaN as null and back, so that
+  // pooling and the report from loaded results equal those from the originals. SaveSeed only gets results that
+  // RunSeed returned (a seed that threw is a plain SeedResult, saved by the core alone); LoadSeed returns the
+  // derived result with an empty record, which the core fills. Throws std::invalid_argument on a malformed object.
+  virtual nlohmann::json SaveSeed(const SeedResult& result) const = 0;
+  virtual std::unique_ptr<SeedResult> LoadSeed(const nlohmann::json& saved) const = 0;
 };
 
 // A kind of scenario file: `kind: <kind>` at the top of the file selects it.
