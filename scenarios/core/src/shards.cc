@@ -262,7 +262,21 @@ ScenarioSummary MergeShards(const Scenario& scenario, const std::vector<fs::path
   std::map<fs::path, std::vector<std::pair<size_t, fs::path>>> jsonl;  // relative -> (shard, file)
   for (size_t i = 0; i < shard_dirs.size(); ++i) {
     for (auto it = fs::recursive_directory_iterator(shard_dirs[i]); it != fs::recursive_directory_iterator(); ++it) {
-      const fs::path rel = fs::relative(it->path(), shard_dirs[i]);
+      // Lexically: fs::relative resolves links, and a link's path would become its target's.
+      const fs::path rel = it->path().lexically_relative(shard_dirs[i]);
+      if (it->is_symlink()) {
+        // A link the seed made (the dataset cell's YOLO images point into its BOP folder, relatively): the same
+        // link, so the merged folder is what one process writes.
+        const fs::path to = out.staging() / rel;
+        const fs::path target = fs::read_symlink(it->path());
+        if (fs::is_symlink(fs::symlink_status(to))) {
+          if (fs::read_symlink(to) == target) continue;
+          throw std::runtime_error("merge: link " + rel.string() + " differs between shards (" + it->path().string() + ")");
+        }
+        fs::create_directories(to.parent_path());
+        fs::create_symlink(target, to);
+        continue;
+      }
       if (it->is_directory()) {
         fs::create_directories(out.staging() / rel);
         continue;

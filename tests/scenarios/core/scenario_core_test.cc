@@ -81,6 +81,10 @@ class FakeScenario : public Scenario {
     r->payload = seed.seed;
     // What a system writes per seed lands in the staging folder first.
     std::ofstream(seed.staging / ("seed" + std::to_string(seed.seed) + ".txt")) << seed.seed;
+    // And a relative link to it in a subfolder, as the dataset cell's YOLO images point into its BOP folder.
+    fs::create_directories(seed.staging / "links");
+    fs::create_symlink("../seed" + std::to_string(seed.seed) + ".txt",
+                       seed.staging / "links" / ("seed" + std::to_string(seed.seed) + ".txt"));
     return r;
   }
   std::map<std::string, double> PoolSeeds(const std::vector<const SeedResult*>& completed) const override {
@@ -409,6 +413,10 @@ TEST(Shards, TwoShardsMergedSummariseAsTheUnsplitRun) {
   EXPECT_EQ(Comparable(merged)["metrics"]["payload_sum"], 1 + 4 + 5);  // the system's pooling saw loaded payloads
   EXPECT_EQ(Lines(ReadFile((merged / "runs.jsonl").string())).size(), 5u);
   EXPECT_TRUE(fs::exists(merged / "seed4.txt"));  // a seed's own file, carried over from its shard
+  // Its link stays a link with the same relative target (not a copy, not the target's path).
+  ASSERT_TRUE(fs::is_symlink(fs::symlink_status(merged / "links" / "seed4.txt")));
+  EXPECT_EQ(fs::read_symlink(merged / "links" / "seed4.txt"), fs::path("../seed4.txt"));
+  EXPECT_EQ(ReadFile((merged / "links" / "seed4.txt").string()), "4");
   // The junit files agree but for times.
   const auto untimed = [](std::string x) {
     for (size_t p; (p = x.find("time=\"")) != std::string::npos;) x.erase(p, x.find('"', p + 6) + 1 - p);
