@@ -1,0 +1,10 @@
+// Fuzzes LoadFurnitureScenario (scenarios/furniture/src/config.cc): any bytes as a scenario file beside the real scenes and models.
+#include "scenarios/furniture/config.h"
+
+#include "fuzz_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string file = testbed_fuzz::WriteInput(data, size, "scenarios/furniture", "input.yaml");
+  testbed_fuzz::ExpectOnlyUserErrors([&] { scenarios::LoadFurnitureScenario(file); });
+  return 0;
+}
