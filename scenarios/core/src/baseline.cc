@@ -1,6 +1,7 @@
 #include "scenarios/core/baseline.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -36,7 +37,11 @@ double Number(const std::string& file, const json& j, const std::string& path, c
 
 int Count(const std::string& file, const json& j, const std::string& path, const std::string& key) {
   const json& v = Member(file, j, path, key);
-  if (!v.is_number_integer() || v.get<long long>() < 0) throw ScenarioError(file, path + key, "expected a count >= 0");
+  // An unsigned JSON number above LLONG_MAX reads back negative through get<long long>: compare as unsigned.
+  const bool count = v.is_number_unsigned() ? v.get<std::uint64_t>() <= std::numeric_limits<int>::max()
+                                            : v.is_number_integer() && v.get<long long>() >= 0 &&
+                                                  v.get<long long>() <= std::numeric_limits<int>::max();
+  if (!count) throw ScenarioError(file, path + key, "expected a count >= 0 (within int's range)");
   return v.get<int>();
 }
 

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "scenarios/core/text_format.h"
@@ -35,6 +37,18 @@ double NumberOr(const json& j, const char* key, double fallback) {
   return it->get<double>();
 }
 
+// An int member (a seed, a count); out of int's range is malformed, not wrapped round.
+int IntOr(const json& j, const char* key, int fallback) {
+  const auto it = j.find(key);
+  if (it == j.end()) return fallback;
+  const bool in_range = it->is_number_unsigned()  ? it->get<std::uint64_t>() <= std::numeric_limits<int>::max()
+                        : it->is_number_integer() ? it->get<std::int64_t>() >= std::numeric_limits<int>::min() &&
+                                                        it->get<std::int64_t>() <= std::numeric_limits<int>::max()
+                                                  : false;
+  if (!in_range) throw std::invalid_argument(std::string("run record: '") + key + "' is not an integer in int's range");
+  return it->get<int>();
+}
+
 }  // namespace
 
 json RunRecordToJson(const RunRecord& run) {
@@ -60,19 +74,25 @@ RunRecord RunRecordFromJson(const json& j) {
     throw std::invalid_argument("run record: expected an object with an integer 'seed' and 'completed'");
   }
   RunRecord r;
-  r.seed = j["seed"].get<int>();
+  r.seed = IntOr(j, "seed", 0);
+  if (!j["completed"].is_boolean()) throw std::invalid_argument("run record: 'completed' is not true or false");
   r.completed = j["completed"].get<bool>();
   if (j.contains("failure_reason") && j["failure_reason"].is_string()) r.failure_reason = j["failure_reason"];
   const double nan = std::nan("");
   r.sim_duration_s = NumberOr(j, "sim_duration_s", nan);
   r.wall_s = NumberOr(j, "wall_s", nan);
   if (j.contains("metrics")) {
+    if (!j["metrics"].is_object()) throw std::invalid_argument("run record: 'metrics' is not an object");
     for (const auto& [k, v] : j["metrics"].items()) r.metrics[k] = v.is_number() ? v.get<double>() : nan;
   }
   if (j.contains("timings")) {
+    if (!j["timings"].is_array()) throw std::invalid_argument("run record: 'timings' is not a list");
     for (const auto& t : j["timings"]) {
-      r.timings.push_back({t.value("stage", ""), t.value("count", 0), NumberOr(t, "mean_ms", nan),
-                           NumberOr(t, "p95_ms", nan), NumberOr(t, "max_ms", nan)});
+      if (!t.is_object()) throw std::invalid_argument("run record: a 'timings' entry is not an object");
+      const auto stage = t.find("stage");
+      if (stage != t.end() && !stage->is_string()) throw std::invalid_argument("run record: 'stage' is not a string");
+      r.timings.push_back({stage == t.end() ? "" : stage->get<std::string>(), IntOr(t, "count", 0),
+                           NumberOr(t, "mean_ms", nan), NumberOr(t, "p95_ms", nan), NumberOr(t, "max_ms", nan)});
     }
   }
   return r;

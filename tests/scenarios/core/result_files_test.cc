@@ -187,6 +187,19 @@ TEST(RunJsonl, AppendsOneCompactLinePerRunWithoutTrajectories) {
   EXPECT_THROW(RunRecordFromJson(nlohmann::json::parse("{\"completed\": true}")), std::invalid_argument);
 }
 
+// Found by tests/fuzz/run_record_fuzz.cc: a field of the wrong type escaped as nlohmann's type_error, and a seed out
+// of int's range wrapped round; both are a malformed record (std::invalid_argument), like a missing seed.
+TEST(RunJsonl, MistypedFieldsAreAMalformedRecord) {
+  for (const char* line : {R"({"seed": 1, "completed": 1})", R"({"seed": 1, "completed": true, "timings": [1]})",
+                           R"({"seed": 1, "completed": true, "timings": [{"stage": 2}]})",
+                           R"({"seed": 1, "completed": true, "timings": [{"count": "x"}]})",
+                           R"({"seed": 1, "completed": true, "timings": {"a": 1}})",
+                           R"({"seed": 1, "completed": true, "metrics": 3})", R"({"seed": 4294967297, "completed": true})"}) {
+    EXPECT_THROW(RunRecordFromJson(nlohmann::json::parse(line)), std::invalid_argument) << line;
+  }
+  EXPECT_EQ(RunRecordFromJson(nlohmann::json::parse(R"({"seed": -3, "completed": false})")).seed, -3);
+}
+
 // ---- JUnit.
 
 TEST(JUnit, OneTestcasePerSeedWithItsTimeAndPerCriterionWithEscaping) {

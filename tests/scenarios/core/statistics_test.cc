@@ -406,6 +406,11 @@ TEST(Baseline, BadFilesNameTheFileAndTheField) {
          "{\"kind\": \"fake\", \"scenario\": \"a\", \"intervals\": {\"x\": {\"method\": \"wilson\", \"confidence\": "
          "0.95, \"low\": 0, \"high\": 1, \"n\": -2, \"mean\": 1, \"sd\": null, \"successes\": 1}}}",
          "intervals.x.n");
+  // 2^32 + 3 seeds read back as 3 through an int before the range check.
+  expect("baseline_huge_n.json",
+         "{\"kind\": \"fake\", \"scenario\": \"a\", \"intervals\": {\"x\": {\"method\": \"wilson\", \"confidence\": "
+         "0.95, \"low\": 0, \"high\": 1, \"n\": 4294967299, \"mean\": 1, \"sd\": null, \"successes\": 1}}}",
+         "intervals.x.n");
   const BaselineSummary b = AsBaseline(Summary(3, 3, 0.0), "baseline_other.json");
   EXPECT_NO_THROW(CheckBaselineIsOf(b, "fake", "fake/baseline"));
   try {
