@@ -149,7 +149,7 @@ FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
       const YAML::Node p = k.Node("params");
       if (!p.IsMap()) k.Fail("control.params", "expected a mapping of parameter -> number");
       for (const auto& kv : p) {
-        const std::string key = kv.first.as<std::string>();
+        const std::string key = yaml_detail::KeyName(path, "control.params", kv.first);
         try {
           c.control.params[key] = kv.second.as<double>();
         } catch (const YAML::Exception&) {
@@ -241,7 +241,7 @@ FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
 std::string ResolveModelFile(const FurnitureScenarioConfig& c, const std::string& model, const std::string& field) {
   for (const char* sub : {"furniture", "robots"}) {
     const fs::path p = fs::path(c.models_dir) / sub / (model + ".xml");
-    if (fs::is_regular_file(p)) return p.string();
+    if (yaml_detail::IsRegularFile(p)) return p.string();
   }
   throw ScenarioError(c.file, field, "unknown model '" + model + "' (neither " + c.models_dir + "/furniture/" + model +
                                          ".xml nor " + c.models_dir + "/robots/" + model + ".xml exists)");

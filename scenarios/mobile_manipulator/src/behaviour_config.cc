@@ -16,7 +16,7 @@ namespace {
 void RequireUniqueKeys(Fields& f, const YAML::Node& node, const std::string& path) {
   std::set<std::string> seen;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_detail::KeyName(f.file(), path, kv.first);
     if (!seen.insert(key).second) f.Fail(path + "." + key, "repeated key");
   }
 }
@@ -27,7 +27,7 @@ std::map<std::string, double> ReadParams(Fields& f, const std::string& path) {
   RequireUniqueKeys(f, node, path);
   std::map<std::string, double> params;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_detail::KeyName(f.file(), path, kv.first);
     double value = 0.0;
     if (!kv.second.IsScalar() || !YAML::convert<double>::decode(kv.second, value)) {
       f.Fail(path + "." + key, "expected a number");
@@ -43,7 +43,7 @@ std::map<std::string, std::string> ReadTransitions(Fields& f, const std::string&
   RequireUniqueKeys(f, node, path);
   std::map<std::string, std::string> transitions;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = yaml_detail::KeyName(f.file(), path, kv.first);
     if (!kv.second.IsScalar() || kv.second.Scalar().empty()) {
       f.Fail(path + "." + key, "expected the name of a state or a behaviour outcome");
     }

@@ -87,7 +87,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
     r.Optional("base_site", &c.base_site);
   }
   const fs::path robot_file = fs::path(c.models_dir) / "robots" / (c.robot_model + ".xml");
-  if (!fs::is_regular_file(robot_file)) {
+  if (!yaml_detail::IsRegularFile(robot_file)) {
     f.Fail("robot.model", "unknown model '" + c.robot_model + "' (no " + robot_file.string() + ")");
   }
 
@@ -121,7 +121,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
     if (!o.IsMap() || o.size() == 0) f.Fail("objects", "expected a mapping of geom-name prefix -> class");
     c.objects.clear();
     for (const auto& kv : o) {
-      const std::string prefix = kv.first.as<std::string>();
+      const std::string prefix = yaml_detail::KeyName(path, "objects", kv.first);
       std::string cls;
       try {
         cls = kv.second.as<std::string>();
@@ -147,7 +147,7 @@ WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
       const YAML::Node cl = d.Node("classes");
       if (!cl.IsMap()) d.Fail("detector.classes", "expected a mapping class -> error model");
       for (const auto& kv : cl) {
-        const std::string name = kv.first.as<std::string>();
+        const std::string name = yaml_detail::KeyName(path, "detector.classes", kv.first);
         if (!dc.classes.count(name)) d.Fail("detector.classes." + name, "unknown class (door or handle)");
         ReadDetectorClass(Fields(path, "detector.classes." + name, kv.second,
                                  {"base_recall", "min_box_px", "far_start_m", "recall_drop_per_m", "jitter_frac",

@@ -193,6 +193,19 @@ TEST_F(ScenarioConfigTest, UnknownTopLevelKeyIsNamed) {
   EXPECT_TRUE(Mentions(e.what(), "unknown key"));
 }
 
+// Found by tests/fuzz: a list or mapping as a key escaped yaml-cpp's conversion exception, and a scene name longer
+// than the file system allows escaped std::filesystem_error; both are the user's error, naming the field.
+TEST_F(ScenarioConfigTest, KeysThatAreNotNamesAreNamed) {
+  EXPECT_EQ(Error(Replace(ValidYaml(), "duration_s: 5", "[duration_s, 5]: 5")).field(), "(top level)");
+  EXPECT_EQ(Error(Replace(ValidYaml(), "  params: {linear_speed_mps: 0.1}", "  params:\n    ? [a]\n    : 0.1")).field(),
+            "control.params");
+}
+
+TEST_F(ScenarioConfigTest, SceneNameTooLongForTheFileSystemIsNamed) {
+  const ScenarioError e = Error(Replace(ValidYaml(), "scenes/living_room.xml", "scenes/" + std::string(300, 'x')));
+  EXPECT_EQ(e.field(), "scene");
+}
+
 TEST_F(ScenarioConfigTest, UnknownNestedKeyIsNamedWithItsPath) {
   const ScenarioError e = Error(Replace(ValidYaml(), "width: 64", "widht: 64"));
   EXPECT_EQ(e.field(), "camera.widht");

@@ -16,10 +16,17 @@
 
 namespace scenarios::yaml_detail {
 
+// Whether a file a scenario names exists. Never throws: the throwing std::filesystem overload turns a name that is
+// too long (ENAMETOOLONG) or unreadable into a filesystem_error instead of the user error "no such file".
+inline bool IsRegularFile(const std::filesystem::path& p) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(p, ec);
+}
+
 // The file's top-level node; a missing, unparsable or empty file is a ScenarioError naming the file (and the
 // line, for a syntax error).
 inline YAML::Node LoadScenarioFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw ScenarioError(path, "file", "does not exist or is not a file");
+  if (!IsRegularFile(path)) throw ScenarioError(path, "file", "does not exist or is not a file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -28,6 +35,13 @@ inline YAML::Node LoadScenarioFile(const std::string& path) {
   }
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(path, "(top level)", "file is empty");
   return root;
+}
+
+// A mapping key as text. YAML allows a list or a mapping as a key (`[a, b]: 1`, `? {a: 1}`); a scenario file's keys
+// are names, so anything else is the user's error, not yaml-cpp's conversion exception escaping.
+inline std::string KeyName(const std::string& file, const std::string& path, const YAML::Node& key) {
+  if (!key.IsScalar()) throw ScenarioError(file, path, "a key must be a plain name, not a list, mapping or null");
+  return key.Scalar();
 }
 
 // Reads one YAML mapping with a path prefix for error messages. Keys are checked against the mapping's
@@ -42,7 +56,7 @@ class Fields {
       : file_(file), path_(path), node_(node), allowed_(std::move(allowed)) {
     if (!node.IsMap()) Fail(path.empty() ? "(top level)" : path, "expected a mapping");
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = KeyName(file_, path.empty() ? "(top level)" : path, kv.first);
       if (!allowed_.count(key)) {
         std::string list;
         for (const auto& a : allowed_) list += (list.empty() ? "" : ", ") + a;
@@ -117,7 +131,7 @@ class Fields {
 inline void ReadSceneAndModels(Fields& f, const std::filesystem::path& scenario_dir, std::string* scene_file,
                                std::string* models_dir) {
   *scene_file = (scenario_dir / f.Required<std::string>("scene")).lexically_normal().string();
-  if (!std::filesystem::is_regular_file(*scene_file)) f.Fail("scene", "no such file: " + *scene_file);
+  if (!IsRegularFile(*scene_file)) f.Fail("scene", "no such file: " + *scene_file);
   *models_dir = f.Has("models_dir")
                     ? (scenario_dir / f.Required<std::string>("models_dir")).lexically_normal().string()
                     : (std::filesystem::path(*scene_file).parent_path() / "../models").lexically_normal().string();
