@@ -55,9 +55,10 @@ void ReadAnnotation(Fields f, perception::AnnotationConfig* a) {
   auto& s = a->segmentation;
   if (f.Has("chroma_gray")) {
     const auto r = Numbers(f, "chroma_gray", 2);
+    // Checked before the cast (a value beyond int is undefined behaviour there), and written so that NaN fails.
+    if (!(r[0] >= 0 && r[1] <= 255 && r[0] <= r[1])) f.Fail(f.Path("chroma_gray"), "expected [min, max] within 0..255");
     s.chroma.gray_min = static_cast<int>(r[0]);
     s.chroma.gray_max = static_cast<int>(r[1]);
-    if (r[0] < 0 || r[1] > 255 || r[0] > r[1]) f.Fail(f.Path("chroma_gray"), "expected [min, max] within 0..255");
   }
   f.Optional("use_depth", &s.depth.enabled);
   if (f.Has("depth_threshold_mm")) s.depth.max_depth_m = f.Positive("depth_threshold_mm", 0) * 1e-3;
@@ -104,7 +105,7 @@ DatasetScenarioConfig LoadDatasetScenario(const std::string& path) {
   c.calibration_error = ReadCalibrationError(f, "calibration", /*extrinsics=*/false);
   auto model_file = [&](const std::string& sub, const std::string& name, const std::string& field) {
     const fs::path p = fs::path(c.models_dir) / sub / (name + ".xml");
-    if (!fs::is_regular_file(p)) f.Fail(field, "unknown model '" + name + "' (no " + p.string() + ")");
+    if (!yaml_detail::IsRegularFile(p)) f.Fail(field, "unknown model '" + name + "' (no " + p.string() + ")");
     return p.string();
   };
 

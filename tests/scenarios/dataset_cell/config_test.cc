@@ -81,6 +81,9 @@ TEST(DatasetScenario, ErrorsNameTheField) {
   ExpectFieldError(Valid() + "cases:\n  - name: a/b\n", "cases[0].name");
   ExpectFieldError(Valid() + "cases:\n  - name: x\n  - name: x\n", "cases[1].name");
   ExpectFieldError(Valid() + "annotation: {chroma_gray: [200, 100]}\n", "annotation.chroma_gray");
+  // NaN passed the range check and went on to an undefined cast, as did a value beyond int.
+  ExpectFieldError(Valid() + "annotation: {chroma_gray: [.nan, 100]}\n", "annotation.chroma_gray");
+  ExpectFieldError(Valid() + "annotation: {chroma_gray: [0, 1e300]}\n", "annotation.chroma_gray");
   ExpectFieldError(Replace(Valid(), "criteria:\n  - {metric: mask_iou_mean, op: \">=\", threshold: 0.9}\n", ""),
                    "criteria");
   ExpectFieldError(Valid() + "arm: {model: ur9}\n", "arm.model");
