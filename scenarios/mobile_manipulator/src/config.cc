@@ -17,6 +17,8 @@ using yaml_detail::Fields;
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+// A bound on a scenario's seed count, far above any real run, so that counts multiplied or summed stay within int.
+constexpr long long kMaxSeeds = 1000000;
 
 std::vector<double> NumberList(Fields& f, const std::string& key, double scale) {
   const YAML::Node node = f.Node(key);
@@ -80,7 +82,7 @@ void ReadObstacles(const std::string& path, const std::string& models_dir, Field
         k.Fail(at, "expected a model name");
       }
       m.model_file = (fs::path(models_dir) / "obstacles" / (m.model + ".xml")).string();
-      if (!fs::is_regular_file(m.model_file)) k.Fail(at, "unknown obstacle '" + m.model + "' (no " + m.model_file + ")");
+      if (!yaml_detail::IsRegularFile(m.model_file)) k.Fail(at, "unknown obstacle '" + m.model + "' (no " + m.model_file + ")");
       for (const auto& other : o.models) {
         if (other.model == m.model) k.Fail(at, "'" + m.model + "' listed twice (each model is one instance)");
       }
@@ -242,14 +244,14 @@ void ReadFetch(const std::string& path, const std::string& models_dir, Fields& f
     FetchPart part;
     part.model = q.Required<std::string>("model");
     part.model_file = (fs::path(models_dir) / "parts" / (part.model + ".xml")).string();
-    if (!fs::is_regular_file(part.model_file)) {
+    if (!yaml_detail::IsRegularFile(part.model_file)) {
       q.Fail(at + ".model", "unknown part '" + part.model + "' (no " + part.model_file + ")");
     }
     for (const auto& other : p->parts) {
       if (other.model == part.model) q.Fail(at + ".model", "part '" + part.model + "' listed twice");
     }
     q.Optional("runs", &part.runs);
-    if (part.runs < 1) q.Fail(at + ".runs", "must be >= 1");
+    if (part.runs < 1 || part.runs > kMaxSeeds) q.Fail(at + ".runs", "must be within 1.." + std::to_string(kMaxSeeds));
     q.Optional("symmetric", &part.symmetric);
     p->parts.push_back(part);
   }
@@ -435,7 +437,7 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     r.Optional("instance", &c.robot);
   }
   const fs::path robot_file = fs::path(c.models_dir) / "robots" / (c.robot_model + ".xml");
-  if (!fs::is_regular_file(robot_file)) {
+  if (!yaml_detail::IsRegularFile(robot_file)) {
     f.Fail("robot.model", "unknown model '" + c.robot_model + "' (no " + robot_file.string() + ")");
   }
   if (f.Has("swerve")) {
@@ -510,7 +512,10 @@ MobileManipulatorScenarioConfig LoadMobileManipulatorScenario(const std::string&
     k.Optional("repeats", &e.repeats);
     if (e.repeats < 1) k.Fail("envelope.repeats", "must be >= 1");
     // One seed per cell and repeat; the CI form runs the coarse grid once.
-    c.seeds = static_cast<int>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
+    // In 64 bits and bounded: `repeats: 2000000000` overflowed int (undefined behaviour) into a negative seed count.
+    const long long seeds = static_cast<long long>(e.attack_angles_rad.size() * e.distances_m.size()) * e.repeats;
+    if (seeds > kMaxSeeds) k.Fail("envelope.repeats", "cells x repeats must be <= " + std::to_string(kMaxSeeds) + " seeds");
+    c.seeds = static_cast<int>(seeds);
     c.ci_seeds = static_cast<int>(e.ci_attack_angles_rad.size() * e.ci_distances_m.size());
   } else {
     if (fetch_task) {

@@ -89,6 +89,13 @@ TEST_F(MobileManipulatorConfigTest, SmallFileLoads) {
   EXPECT_EQ(c.CellOfSeed(7).repeat, 1);
 }
 
+// cells x repeats overflowed int (undefined behaviour) into a negative seed count before it was bounded.
+TEST_F(MobileManipulatorConfigTest, SeedCountBeyondTheBoundIsNamed) {
+  ExpectError(Yaml("dock_envelope",
+                   "envelope: {attack_angles_deg: [-20, 0, 20], distances_m: [0.5, 1.0], repeats: 2000000000}\n"),
+              "envelope.repeats");
+}
+
 TEST_F(MobileManipulatorConfigTest, MistakesNameTheField) {
   ExpectError(Yaml("fetch_everything"), "task", "unknown task");
   ExpectError(Yaml("dock_envelope", ""), "envelope", "required");
