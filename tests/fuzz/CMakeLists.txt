@@ -4,7 +4,7 @@
 
 # Each system's loader compiled on its own (config.cc, the metric catalogue in scoring.cc, what config.cc calls), not
 # the whole system library: the runners and report pages are most of this instrumented build's compile time on a
-# 2-core machine, and no loader calls them.
+# 2-core machine, and no loader calls them. The loaders do call perception's config validation (Validate()).
 function(testbed_fuzz_loader system)
   set(target fuzz_loader_${system})
   set(dir ${PROJECT_SOURCE_DIR}/scenarios/${system})
@@ -12,19 +12,20 @@ function(testbed_fuzz_loader system)
   add_library(${target} STATIC ${ARGN})
   target_include_directories(${target} PUBLIC ${dir}/include)
   target_link_libraries(${target}
-    PUBLIC testbed::scenario_core testbed::reporting testbed::sim testbed::control
+    PUBLIC testbed::scenario_core testbed::reporting testbed::sim testbed::perception testbed::control
     PRIVATE yaml-cpp)
 endfunction()
 testbed_fuzz_loader(furniture config.cc scoring.cc)
 testbed_fuzz_loader(wheelchair config.cc scoring.cc linear_sum_assignment.cc)
 testbed_fuzz_loader(dataset_cell config.cc scoring.cc)
-testbed_fuzz_loader(mobile_manipulator config.cc scoring.cc behaviour_config.cc)
+testbed_fuzz_loader(mobile_manipulator config.cc scoring.cc behaviour_config.cc hand_eye_task.cc)
 
 # testbed_fuzz_target(NAME LIBRARIES...): build-fuzz/fuzz/fuzz_<NAME> from <NAME>_fuzz.cc.
 function(testbed_fuzz_target name)
   add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cc)
-  # sim/scene_composer.h for sim::SceneError (header only): every harness checks the same error contract.
-  target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/include)
+  # sim/scene_composer.h and scenarios/core/scenario_error.h (header only): every harness checks the same contract.
+  target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sim/include
+                             ${PROJECT_SOURCE_DIR}/scenarios/core/include)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${name} PRIVATE ${ARGN} testbed_warnings)
