@@ -1,5 +1,6 @@
 // replay_check FULL_DIR REPLAY_DIR: the seeds of a replay (`testbed run FILE --seed K`) against the same seeds of
-// a full run. Every metric of each replayed seed in runs.jsonl must be bit-identical to the full run's, except
+// a full run. Each replayed seed must have rendered the same first frames (runs.jsonl's frames_hash, present), every
+// metric of it in runs.jsonl must be bit-identical to the full run's, except
 // those the system's catalogue marks as wall-clock (timings, real-time factor), and every per-seed file
 // (trajectories/seed<K>_*, mot/**/seed<K>_*) must be byte-identical. Exit 0 when they are, 1 with the
 // differences listed, 2 on unreadable input.
@@ -65,6 +66,13 @@ int main(int argc, char** argv) {
       if (it == all.end()) throw std::runtime_error("seed " + std::to_string(seed) + " is not in the full run");
       if (r.at("completed") != it->second.at("completed")) {
         std::cout << "seed " << seed << ": completed differs\n";
+        ++differences;
+      }
+      // The seed rendered the same pixels both times (its first frames' fingerprint), before anything downstream.
+      const std::string hash = it->second.value("frames_hash", ""), hash_again = r.value("frames_hash", "");
+      if (hash.empty() || hash != hash_again) {
+        std::cout << "seed " << seed << ": frames_hash '" << hash << "' in the full run, '" << hash_again
+                  << "' replayed" << (hash.empty() ? " (none recorded)" : "") << "\n";
         ++differences;
       }
       int compared = 0;

@@ -66,7 +66,8 @@ json RunRecordToJson(const RunRecord& run) {
           {"sim_duration_s", NumberOrNull(run.sim_duration_s)},
           {"wall_s", NumberOrNull(run.wall_s)},
           {"metrics", MetricsJson(run.metrics)},
-          {"timings", timings}};
+          {"timings", timings},
+          {"frames_hash", run.frames_hash}};
 }
 
 RunRecord RunRecordFromJson(const json& j) {
@@ -78,6 +79,7 @@ RunRecord RunRecordFromJson(const json& j) {
   if (!j["completed"].is_boolean()) throw std::invalid_argument("run record: 'completed' is not true or false");
   r.completed = j["completed"].get<bool>();
   if (j.contains("failure_reason") && j["failure_reason"].is_string()) r.failure_reason = j["failure_reason"];
+  if (j.contains("frames_hash") && j["frames_hash"].is_string()) r.frames_hash = j["frames_hash"];
   const double nan = std::nan("");
   r.sim_duration_s = NumberOr(j, "sim_duration_s", nan);
   r.wall_s = NumberOr(j, "wall_s", nan);
@@ -133,11 +135,16 @@ json SummaryToJson(const ScenarioSummary& summary) {
          {"sd", NumberOrNull(m.sd)}};
     if (m.method == "wilson") i["successes"] = m.successes;
   }
+  std::map<std::string, double> metrics, timings;
+  for (const auto& [name, value] : summary.metrics) {
+    (summary.wall_clock_metrics.count(name) ? timings : metrics)[name] = value;
+  }
   json j = {{"kind", summary.kind},
             {"scenario", summary.scenario_name},
             {"scenario_file", summary.scenario_file},
             {"seeds", summary.seeds},
-            {"metrics", MetricsJson(summary.metrics)},
+            {"metrics", MetricsJson(metrics)},
+            {"timings", MetricsJson(timings)},
             {"criteria", criteria},
             {"passed", summary.passed},
             {"wall_s", NumberOrNull(summary.wall_s)},

@@ -225,6 +225,10 @@ ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const
   summary.command = options.command;
   PooledVerdict verdict = PoolAndJudge(scenario, all);
   summary.metrics = std::move(verdict.metrics);
+  for (const auto& [name, value] : summary.metrics) {
+    const MetricSpec* spec = scenario.metrics().Find(name);
+    if (spec && spec->wall_clock) summary.wall_clock_metrics.insert(name);
+  }
   summary.intervals = std::move(verdict.intervals);
   summary.criteria = std::move(verdict.criteria);
   summary.passed = verdict.passed;

@@ -22,6 +22,7 @@
 #include "scenarios/core/stream_seed.h"
 #include "scenarios/core/text_format.h"
 #include "sim/depth_sensor_model.h"
+#include "sim/frame_hash.h"
 #include "sim/instance_geometry.h"
 #include "sim/simulated_arm.h"
 #include "sim/world.h"
@@ -323,6 +324,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
   const fs::path root(case_dir);
   const fs::path bop = root / "bop", gt = root / "ground_truth", yolo = root / "yolo", clouds = root / "point_clouds";
   double render_ms = 0, annotate_ms = 0, storage_ms = 0;
+  sim::FrameHash frames_hash;
   int samples = 0;
   try {
     for (const auto& d : {bop, gt, yolo / "labels", yolo / "images", clouds, root / "coco"}) fs::create_directories(d);
@@ -371,6 +373,10 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
         I.renderer->RenderSegmentation(w.data(), I.camera_id, &img);
         I.renderer->RenderSegmentation(w.data(), I.camera_id, &amodal, &part.is_part_geom);
         render_ms += MsSince(t0);
+        if (frames_hash.Wants()) {
+          for (const cv::Mat* m : {&img.rgb, &img.depth, &img.segmentation, &amodal.segmentation}) frames_hash.Add(*m);
+          frames_hash.EndFrame();
+        }
         const auto cal = sim::CameraCalibrationOf(w.model(), w.data(), I.camera_id, W, H);
         const uint64_t noise_seed = (static_cast<uint64_t>(config_.seed) << 40) ^ (index << 32) ^ (pi << 16) ^ pv.viewpoint_index;
         v.capture.frame.rgb = img.rgb;
@@ -602,6 +608,7 @@ DatasetCaseResult DatasetRunner::RunCase(size_t index, const std::string& case_d
   result.passed = result.completed && std::all_of(result.criteria.begin(), result.criteria.end(),
                                                   [](const Criterion& c) { return c.passed; });
   result.wall_s = std::chrono::duration<double>(Clock::now() - t_case).count();
+  result.frames_hash = frames_hash.Hex();
   return result;
 }
 

@@ -128,6 +128,7 @@ class DatasetCellScenario : public Scenario {
     r->record.failure_reason = r->result.completed ? "" : "case " + dc.name + ": " + r->result.failure_reason;
     r->record.wall_s = r->result.wall_s;
     r->record.metrics = r->result.overall;
+    r->record.frames_hash = r->result.frames_hash;
     return r;
   }
 

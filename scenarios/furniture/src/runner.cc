@@ -14,6 +14,7 @@
 #include "scenarios/core/lockstep.h"
 #include "scenarios/core/stated_calibration.h"
 #include "sim/depth_sensor_model.h"
+#include "sim/frame_hash.h"
 #include "sim/simulated_keypoint_detector.h"
 #include "sim/simulated_omni_drive.h"
 #include "scenarios/core/stream_seed.h"
@@ -230,6 +231,7 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
   };
   std::deque<Delivery> in_flight;
   sim::RenderedImages images;
+  sim::FrameHash frames_hash;
   int frame = 0;
   run.completed = true;
   for (int step = 0; step <= total_steps; ++step) {
@@ -248,6 +250,11 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
         // lifts depth): one pass gives both, with the same depth and ids as the two passes above.
         perception::StageTimer::ScopedStage st(&timer, "render_depth_segmentation");
         s.renderer.RenderDepthSegmentation(s.world.data(), s.camera_id, &images);
+      }
+      if (frames_hash.Wants()) {  // what the loop reads, the same with or without a hook
+        frames_hash.Add(images.depth);
+        frames_hash.Add(images.segmentation);
+        frames_hash.EndFrame();
       }
       sim::DetectorGroundTruth truth;
       std::vector<perception::KeypointDetection> detections;
@@ -347,6 +354,7 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
       }
     }
   }
+  run.frames_hash = frames_hash.Hex();
   run.sim_duration_s = s.world.time();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (const auto& [stage, st] : timer.Stats()) {

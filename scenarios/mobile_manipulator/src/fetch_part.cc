@@ -360,6 +360,7 @@ std::string MobileManipulatorRunner::SkillEstimate(FetchRun* run, const std::map
       renderer.RenderDepth(world, I.wrist_camera, &img);
     }
   }
+  I.HashFrame(img.depth);
   const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.wrist_camera, f.width, f.height);
   const sim::DepthNoiseConfig& noise = f.depth_noise;
   cv::Mat depth;

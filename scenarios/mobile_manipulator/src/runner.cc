@@ -223,6 +223,13 @@ nlohmann::json MobileManipulatorRunner::SceneOutline() const {
 }
 
 MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const DockingFrameHook& hook) {
+  impl_->frames = sim::FrameHash();
+  MobileManipulatorSeedResult res = RunTask(seed, hook);
+  res.record.frames_hash = impl_->frames.Hex();
+  return res;
+}
+
+MobileManipulatorSeedResult MobileManipulatorRunner::RunTask(int seed, const DockingFrameHook& hook) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto& c = config_;
   auto& I = *impl_;
@@ -243,17 +250,18 @@ MobileManipulatorSeedResult MobileManipulatorRunner::RunSeed(int seed, const Doc
   if (c.task == MobileManipulatorScenarioConfig::Task::kHandEyeCalibration) {
     // Docked at the workstation, the wrist camera is calibrated on the chessboard (paper 002, Eq. 2-5).
     if (auto bad = I.Place(I.docked)) return fail(*bad);
-    HandEyeFrameHook frames;
-    if (hook) {
-      frames = [&](int view, const cv::Mat& rgb, bool detected) {
+    // Every view passes through here for the frames hash; on to the hook when there is one.
+    HandEyeFrameHook frames = [&](int view, const cv::Mat& rgb, bool detected) {
+      I.HashFrame(rgb);
+      if (hook) {
         DockingFrameView v;
         v.t = view;
         v.rgb = &rgb;
         v.docking_camera = false;
         v.state = "view " + std::to_string(view) + (detected ? ": chessboard found" : ": chessboard NOT found");
         hook(v);
-      };
-    }
+      }
+    };
     HandEyeTaskResult r;
     {
       perception::StageTimer::ScopedStage s(&timer, "hand_eye_task");
@@ -361,6 +369,7 @@ std::optional<std::string> MobileManipulatorRunner::RecordReference(const Calibr
       sim::CameraCalibrationOf(world, I.camera, c.docking.width, c.docking.height);
   ref->stated_intrinsics = StatedIntrinsics(cal.intrinsics, calibration_error);
   I.renderer->RenderRgbd(world, I.camera, &img);
+  I.HashFrame(img.rgb);
   const auto reference = I.aruco->Estimate(img.rgb, ref->stated_intrinsics, c.docking.marker_id);
   if (!reference.found()) return "reference: marker not seen from the docked pose: " + reference.message;
   ref->X_base_marker_ref = ref->X_base_camera_stated * reference.X_camera_marker;
@@ -394,6 +403,7 @@ std::optional<std::string> MobileManipulatorRunner::Dock(const DockingReference&
       perception::StageTimer::ScopedStage s(timer, "render_rgb");
       I.renderer->RenderRgbd(world, I.camera, &img);
     }
+    I.HashFrame(img.rgb);
     {
       perception::StageTimer::ScopedStage s(timer, "marker_pose");
       est = I.aruco->Estimate(img.rgb, ref.stated_intrinsics, c.docking.marker_id);

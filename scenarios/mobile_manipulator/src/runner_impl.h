@@ -18,6 +18,7 @@
 #include "scenarios/mobile_manipulator/runner.h"
 #include "perception/depth_obstacle_points.h"
 #include "perception/part_pose_estimator.h"
+#include "sim/frame_hash.h"
 #include "sim/instance_geometry.h"
 #include "sim/specular_depth_model.h"
 #include "sim/offscreen_renderer.h"
@@ -51,6 +52,13 @@ Eigen::AlignedBox2d BaseFootprint(const sim::World& world, const std::string& ro
 using namespace detail_mm;
 
 struct MobileManipulatorRunner::Impl {
+  // The seed's first rendered frames, whichever camera rendered them (runs.jsonl's frames_hash).
+  sim::FrameHash frames;
+  void HashFrame(const cv::Mat& image) {
+    if (!frames.Wants()) return;
+    frames.Add(image);
+    frames.EndFrame();
+  }
   std::unique_ptr<sim::World> world;
   std::unique_ptr<sim::OffscreenRenderer> renderer;
   std::unique_ptr<sim::SimulatedSwerveDrive> drive;

@@ -230,6 +230,7 @@ std::vector<Eigen::Vector2d> MobileManipulatorRunner::SenseObstacles(const Plana
     perception::StageTimer::ScopedStage s(timer, "obstacle_render");
     I.obstacle_renderer->RenderDepth(*I.world, I.obstacle_camera, &img);  // depth is all the points read
   }
+  I.HashFrame(img.depth);
   cv::Mat depth;
   {
     perception::StageTimer::ScopedStage s(timer, "obstacle_depth_noise");

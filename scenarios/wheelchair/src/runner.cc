@@ -25,6 +25,7 @@
 #include "perception/stage_timer.h"
 #include "scenarios/reporting/format.h"
 #include "sim/depth_sensor_model.h"
+#include "sim/frame_hash.h"
 #include "sim/scene_top_view.h"
 #include "sim/simulated_box_detector.h"
 #include "sim/simulated_differential_drive.h"
@@ -295,6 +296,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   double distance = 0.0;
   PlanarPose last_truth = true_start;
   sim::RenderedImages img;
+  sim::FrameHash frames_hash;
   std::vector<perception::BoxDetection> detections;
   std::vector<perception::SortTrack> tracks;
   int frame = 0;
@@ -330,6 +332,11 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           // gives both, with the same depth and ids as the two passes above.
           perception::StageTimer::ScopedStage st(&timer, "render_depth_segmentation");
           I.renderer->RenderDepthSegmentation(world, I.camera, &img);
+        }
+        if (frames_hash.Wants()) {  // what the loop reads, the same with or without a hook
+          frames_hash.Add(img.depth);
+          frames_hash.Add(img.segmentation);
+          frames_hash.EndFrame();
         }
         // The camera's true calibration, for simulating what it sees and for scoring; perception gets the stated one.
         const perception::CameraCalibration cal = sim::CameraCalibrationOf(world, I.camera, c.width, c.height);
@@ -455,6 +462,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
 
   // ---- Scoring of this seed.
   res.record.sim_duration_s = now();
+  res.record.frames_hash = frames_hash.Hex();
   auto& mt = res.record.metrics;
   const double t_end = now();
   const PlanarPose true_end = true_base();

@@ -62,7 +62,8 @@ class FakeScenario : public Scenario {
                   {"score_max", "1", Pooling::kMax, ""},
                   {"success_rate", "1", Pooling::kRate, ""},
                   {"odd_score", "1", Pooling::kMean, "only odd seeds have it"},
-                  {"payload_sum", "count", Pooling::kPooled, "sum of the seeds' payloads"}};
+                  {"payload_sum", "count", Pooling::kPooled, "sum of the seeds' payloads"},
+                  {"step_ms", "ms", Pooling::kMean, "a timing (the fake's is a function of the seed)", true}};
   }
   const ScenarioInfo& info() const override { return info_; }
   const MetricCatalogue& metrics() const override { return catalogue_; }
@@ -76,7 +77,8 @@ class FakeScenario : public Scenario {
     if (!r->record.completed) r->record.failure_reason = "physics instability";
     const bool success = success_on_odd_only ? seed.seed % 2 == 1 : seed.seed > success_from;
     r->record.metrics = {
-        {"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", success ? 1.0 : 0.0}};
+        {"score_mean", seed.seed / 10.0}, {"score_max", seed.seed / 10.0}, {"success_rate", success ? 1.0 : 0.0},
+        {"step_ms", 2.0 * seed.seed}};
     if (seed.seed % 2 == 1) r->record.metrics["odd_score"] = 1.0;
     r->payload = seed.seed;
     // What a system writes per seed lands in the staging folder first.
@@ -271,6 +273,11 @@ TEST(RunScenario, RatesAndMeansGetIntervalsInSummaryJson) {
   EXPECT_FALSE(j.at("intervals").contains("payload_sum"));
   EXPECT_TRUE(j.at("flaky").is_null());
   EXPECT_FALSE(j.contains("baseline"));
+  // Wall-clock metrics have their own section, so that "metrics" is the same bytes for the same command.
+  EXPECT_FALSE(j.at("metrics").contains("step_ms"));
+  EXPECT_TRUE(j.at("timings").contains("step_ms"));
+  EXPECT_TRUE(j.at("metrics").contains("score_mean"));
+  EXPECT_FALSE(j.at("timings").contains("score_mean"));
   for (const char* key : {"kind", "scenario", "scenario_file", "seeds", "metrics", "criteria", "passed", "wall_s",
                           "revision", "command"}) {
     EXPECT_TRUE(j.contains(key)) << key;  // every key of before

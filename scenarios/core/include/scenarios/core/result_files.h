@@ -13,7 +13,7 @@
 namespace scenarios {
 
 // {"seed", "completed", "failure_reason", "sim_duration_s", "wall_s", "metrics": {name: number},
-//  "timings": [{"stage", "count", "mean_ms", "p95_ms", "max_ms"}]}.
+//  "timings": [{"stage", "count", "mean_ms", "p95_ms", "max_ms"}], "frames_hash": "<16 hex digits>" or ""}.
 nlohmann::json RunRecordToJson(const RunRecord& run);
 // The inverse, for tools that read runs.jsonl back; throws std::invalid_argument on a malformed line.
 RunRecord RunRecordFromJson(const nlohmann::json& j);
@@ -21,7 +21,8 @@ RunRecord RunRecordFromJson(const nlohmann::json& j);
 // Appends RunRecordToJson(run) as one compact line and flushes, so a crash later keeps the runs so far.
 void AppendRunJsonl(const std::string& path, const RunRecord& run);
 
-// {"kind", "scenario", "scenario_file", "seeds", "metrics": {name: number},
+// {"kind", "scenario", "scenario_file", "seeds", "metrics": {name: number} (those a seed determines),
+//  "timings": {name: number} (the wall-clock ones: timings, real-time factor; they vary run to run),
 //  "criteria": [{"name", "metric", "op", "threshold", "value", "passed", "reference"[, "confidence", "bound"]}],
 //  "passed", "wall_s", "revision", "command",
 //  "intervals": {name: {"method", "confidence", "low", "high", "n", "mean", "sd"[, "successes"]}},

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ struct RunRecord {
   double wall_s = 0.0;
   std::map<std::string, double> metrics;  // flat name -> number, units in the names (..._m, ..._deg, ..._s)
   std::vector<StageTiming> timings;
+  // A fingerprint of the first frames the seed rendered (sim/frame_hash.h; 16 hex digits), so two runs of one command
+  // can be shown to have rendered the same pixels; empty when the seed rendered nothing or failed before.
+  std::string frames_hash;
 };
 
 // A pooled metric's confidence interval over seeds, with the sample it summarises (what a comparison with a baseline
@@ -73,6 +77,9 @@ struct ScenarioSummary {
   std::string scenario_file;
   std::vector<int> seeds;
   std::map<std::string, double> metrics;  // pooled over seeds (MetricCatalogue)
+  // Those of `metrics` that measure the host's speed (MetricSpec::wall_clock): summary.json writes them in their own
+  // section, "timings", so that its "metrics" are a function of the command alone (the same bytes every run).
+  std::set<std::string> wall_clock_metrics;
   std::vector<Criterion> criteria;
   bool passed = false;
   double wall_s = 0.0;

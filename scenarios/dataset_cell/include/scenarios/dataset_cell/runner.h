@@ -32,6 +32,7 @@ struct DatasetCaseResult {
   bool passed = false;
   nlohmann::json thumbnails = nlohmann::json::array();  // [{part, view, caption, png_base64}]
   double wall_s = 0;
+  std::string frames_hash;  // of the case's first rendered views (sim/frame_hash.h)
 };
 
 class DatasetRunner {

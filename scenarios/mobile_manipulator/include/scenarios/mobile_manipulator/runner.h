@@ -118,6 +118,8 @@ class MobileManipulatorRunner {
     int replans = 0;  // over the run
     int obstacle_frames = 0;  // torso camera frames taken
   };
+  // RunSeed without the frames hash, which RunSeed adds to the record whichever way the task returned.
+  MobileManipulatorSeedResult RunTask(int seed, const DockingFrameHook& hook);
   // Parks the unmapped obstacles out of sight (below the floor).
   void ParkObstacles();
   // Places this seed's unmapped obstacles on the route from `start` to `goal` planned on the recorded map, each
