@@ -61,6 +61,14 @@ add_test(NAME scenarios.cli_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_parallel_scratch)
 
+# scripts/cluster/ end to end: Kubernetes' Indexed Job commands (JOB_COMPLETION_INDEX) and a private single-node Slurm
+# cluster (slurm_submit.sh: job array + afterany merge job) give the local run's summary. Skipped (77) unless root
+# with slurm-wlm and munge installed. ~30 s. Label "cluster": `ctest -L cluster`.
+add_test(NAME scenarios.cluster_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_slurm_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_slurm_scratch)
+set_tests_properties(scenarios.cluster_slurm PROPERTIES TIMEOUT 300 LABELS cluster SKIP_RETURN_CODE 77)
+
 # Blinding aimm/nav_dock's obstacle sensing (torso camera, lasers' marking) makes it fail: the avoidance is theirs.
 add_test(NAME scenario.mobile_manipulator.nav_dock_blind
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mobile_manipulator/nav_dock_blind_test.sh $<TARGET_FILE:testbed>
