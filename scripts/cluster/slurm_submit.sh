@@ -22,7 +22,7 @@ shift 3
 for opt in "$@"; do
   case $opt in
     --out|--out=*|--shard|--shard=*|--shard-from-env|--shard-from-env=*|--jobs|--jobs=*|--baseline|--baseline=*)
-      echo "slurm_submit.sh: $opt: set by the job array (give --baseline to testbed merge afterwards)" >&2; exit 2 ;;
+      echo "slurm_submit.sh: $opt: the job array sets shards and folders (--baseline: run testbed merge with it afterwards)" >&2; exit 2 ;;
   esac
 done
 testbed=${TESTBED:-$repo/build/testbed}
