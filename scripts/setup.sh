@@ -11,6 +11,8 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev
+  python3 python3-yaml   # the CLI tests read summary.json and the Kubernetes manifests with Debian's python3
+  slurm-wlm munge        # the Slurm job-array test starts a private single-node cluster (tests/scenarios/cluster_slurm_test.sh)
 )
 
 missing=()

@@ -258,13 +258,23 @@ ScenarioSummary RunInWorkers(const Scenario& scenario, const WorkerOptions& w, i
 
 // --shard-from-env N: K from the array job's index (SLURM counts from --array's first index, Kubernetes'
 // Indexed Jobs from 0).
+// An environment variable that must hold a whole number >= 0: anything else (empty, "3a") names the variable, so a
+// misconfigured array never silently runs shard 0.
+int EnvIndex(const std::string& file, const char* name, const char* text) {
+  const std::string t = text;
+  if (t.empty() || t.size() > 9 || t.find_first_not_of("0123456789") != std::string::npos) {
+    throw ScenarioError(file, "--shard-from-env", std::string(name) + "='" + t + "' is not a whole number >= 0");
+  }
+  return std::stoi(t);
+}
+
 std::string ShardFromEnv(const std::string& file, int count) {
   int k = -1;
   if (const char* id = std::getenv("SLURM_ARRAY_TASK_ID")) {
     const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-    k = std::atoi(id) - (min ? std::atoi(min) : 0);
+    k = EnvIndex(file, "SLURM_ARRAY_TASK_ID", id) - (min ? EnvIndex(file, "SLURM_ARRAY_TASK_MIN", min) : 0);
   } else if (const char* index = std::getenv("JOB_COMPLETION_INDEX")) {
-    k = std::atoi(index);
+    k = EnvIndex(file, "JOB_COMPLETION_INDEX", index);
   } else {
     throw ScenarioError(file, "--shard-from-env", "neither SLURM_ARRAY_TASK_ID nor JOB_COMPLETION_INDEX is set");
   }

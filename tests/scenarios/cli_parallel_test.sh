@@ -26,6 +26,14 @@ done
 "$testbed" merge "$scratch/shard0" "$scratch/shard1" --out "$scratch/merged" >"$scratch/merged.txt" 2>&1 \
   || { tail -5 "$scratch/merged.txt"; fail "merge exited $?"; }
 
+# A job array index that is not a number is bad input naming the variable, not a silent shard 0.
+JOB_COMPLETION_INDEX=3a "$testbed" run "$scratch/tiny.yaml" --shard-from-env 2 --out "$scratch/bad_env" \
+  >"$scratch/bad_env.txt" 2>&1
+code=$?
+[ "$code" -eq 2 ] || fail "JOB_COMPLETION_INDEX=3a exited $code, expected 2"
+grep -q "JOB_COMPLETION_INDEX='3a'" "$scratch/bad_env.txt" || fail "the error does not name the variable: $(cat "$scratch/bad_env.txt")"
+[ ! -e "$scratch/bad_env" ] || fail "bad input left $scratch/bad_env behind"
+
 # A rerun of a finished shard runs nothing and says so.
 "$testbed" run "$scratch/tiny.yaml" --shard 0/2 --out "$scratch/shard0" >"$scratch/rerun.txt" 2>&1 || fail "shard rerun exited $?"
 [[ $(grep -c "already done" "$scratch/rerun.txt") -eq 2 ]] || { cat "$scratch/rerun.txt"; fail "the rerun did not skip seeds 1 and 3"; }

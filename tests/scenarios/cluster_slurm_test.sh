@@ -4,7 +4,7 @@
 #    JOB_COMPLETION_INDEX=k for each index (no SLURM_* variables), merge into the same summary as one local run;
 #  - Slurm: a private single-node cluster (its own munged, slurmctld and slurmd, config, ports, state and logs in a
 #    temporary folder), slurm_submit.sh with 2 array tasks and the dependent merge job: the same summary again.
-# "The same" is every field of summary.json but wall_s, command and the wall-clock metrics (timing_*,
+# "The same" is every field of summary.json but wall_s, command and the wall-clock metrics ("timings": timing_*,
 # real_time_factor), plus runs.jsonl's seeds and seeds/<seed>.json. Exits 77 (skipped) when the Slurm part cannot
 # run: not root, or slurm-wlm / munge not installed (the Kubernetes part has run and passed by then). Stops only the
 # daemons it started, by pid.
@@ -40,8 +40,8 @@ local_dir, other_dir = sys.argv[1], sys.argv[2]
 wall = lambda k: k.startswith("timing_") or k == "real_time_factor"
 def comparable(d):
     s = json.load(open(os.path.join(d, "summary.json")))
-    for k in ("wall_s", "command"):
-        s.pop(k)
+    for k in ("wall_s", "command", "timings"):  # "timings": the wall-clock metrics' own section
+        s.pop(k, None)
     s["metrics"] = {k: v for k, v in s["metrics"].items() if not wall(k)}
     s["intervals"] = {k: v for k, v in s["intervals"].items() if not wall(k)}
     return s
