@@ -5,7 +5,8 @@
 //                              physics, simulated sensors, perception and control cost nothing)
 //   loop x real time         = simulated seconds / wall seconds of the seed
 //   share                    = loop / render-bound (1.0: the loop is all rendering)
-// For the dataset cell, which simulates no time, labelled samples per second instead. A benchmark, not a test.
+// For the dataset cell, which simulates no time, labelled samples per second instead (its CI parts, 240 samples).
+// A benchmark, not a test.
 //   loop_bench [--seed K] [--gl osmesa|egl] [SCENARIO.yaml ...]   (default: one scenario of each system)
 #include <unistd.h>
 
@@ -85,13 +86,16 @@ int main(int argc, char** argv) {
       std::printf("%-36s %8.1f %8.1f %9.1f | %13.2f %9.2f %6.2f | %s\n", name.c_str(), sim_s, wall, render_s, bound,
                   loop, loop / bound, stages.c_str());
     } else {
-      // No simulated time: a dataset's cases. Samples per second, counted by the renders of the colour image.
-      int samples = 0;
-      for (const auto& t : r->record.timings) {
-        if (t.stage == "render_rgbd") samples = t.count;
-      }
-      std::printf("%-36s %8s %8.1f %9.1f | %9.1f /s %7.1f /s %6.2f | %s (%d labelled samples)\n", name.c_str(), "-",
-                  wall, render_s, samples / render_s, samples / wall, render_s / wall, stages.c_str(), samples);
+      // No simulated time: a dataset's case. Labelled samples per second, from the case's own counts (its runner
+      // times the render of each sample: colour + depth, the segmentation and the amodal pass).
+      const auto metric = [&](const char* k) {
+        const auto it = r->record.metrics.find(k);
+        return it == r->record.metrics.end() ? std::nan("") : it->second;
+      };
+      const double samples = metric("images"), render_ms = metric("render_ms_per_sample");
+      const double bound = 1000.0 / render_ms, loop = samples / wall;
+      std::printf("%-36s %8s %8.1f %9.1f | %10.1f /s %7.1f /s %6.2f | render %.1f ms per sample (%.0f samples)\n",
+                  name.c_str(), "-", wall, samples * render_ms / 1000.0, bound, loop, loop / bound, render_ms, samples);
     }
     if (!r->record.completed) std::printf("  (seed did not complete: %s)\n", r->record.failure_reason.c_str());
   }
