@@ -283,7 +283,7 @@ std::string ShardFromEnv(const std::string& file, int count) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int Main(int argc, char** argv) {
   SystemRegistry registry;
   RegisterSystems(&registry);
 
@@ -507,4 +507,18 @@ int main(int argc, char** argv) {
     std::cerr << "testbed: internal error: " << e.what() << "\n";
     return 3;
   }
+}
+
+// The last tier: whatever escaped Main (a schema mistake in the code, such as a system registered twice or a key read
+// that its loader never declared: std::logic_error; or something that is not a std::exception) is an internal error,
+// exit 3 with its message, never an abort. User mistakes are exit 2 with file and field (inside Main).
+int main(int argc, char** argv) {
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "testbed: internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "testbed: internal error: an exception that is not a std::exception\n";
+  }
+  return 3;
 }

@@ -103,6 +103,9 @@ compare_with_local "$scratch/k8s/merged" || fail "the Kubernetes shards merged d
 for c in munged munge slurmctld slurmd sbatch squeue sinfo scontrol scancel; do
   command -v $c >/dev/null || skip "$c not found: apt-get install --no-install-recommends slurm-wlm munge"
 done
+# slurmd (Debian's 22.05) initialises its cgroup plugin even with proctrack/linuxproc and task/none, and exits when no
+# cgroup file system is mounted (a chroot that bind-mounted /sys without its submounts, some containers).
+mountpoint -q /sys/fs/cgroup || skip "no cgroup file system at /sys/fs/cgroup: slurmd cannot start here"
 
 # Everything of this cluster lives in $cluster (short: it holds the munge socket, and socket paths are short).
 cluster=$(mktemp -d /tmp/testbed-slurm.XXXXXX)

@@ -191,6 +191,12 @@ std::vector<std::unique_ptr<SeedResult>> RunSeeds(Scenario& scenario, const Seed
       r->record.completed = false;
       r->record.failure_reason = e.what();
       r->record.wall_s = SecondsSince(seed_start);
+    } catch (...) {
+      // Not even a std::exception (a library throwing an int or its own type): still this seed's failure alone.
+      r = std::make_unique<SeedResult>();
+      r->record.completed = false;
+      r->record.failure_reason = "an exception that is not a std::exception";
+      r->record.wall_s = SecondsSince(seed_start);
     }
     r->record.seed = seed;
     WriteSeedFile(scenario, *r, dir);

@@ -72,6 +72,7 @@ class FakeScenario : public Scenario {
     ran.push_back(seed.seed);
     frames_every.push_back(seed.save_frames_every);
     if (seed.seed == throw_on) throw std::out_of_range("map::at");
+    if (seed.seed == throw_int_on) throw 42;  // not a std::exception
     auto r = std::make_unique<FakeSeed>();
     r->record.completed = seed.seed != fail_on;
     if (!r->record.completed) r->record.failure_reason = "physics instability";
@@ -113,7 +114,7 @@ class FakeScenario : public Scenario {
   ScenarioInfo& mutable_info() { return info_; }
 
   bool prepared = false;
-  int throw_on = -1, fail_on = -1;
+  int throw_on = -1, fail_on = -1, throw_int_on = -1;
   bool success_on_odd_only = false;  // else seeds above success_from succeed
   int success_from = 0;
   std::vector<int> ran, frames_every;
@@ -229,6 +230,20 @@ TEST(RunScenario, SeedsRunInOrderAFailingSeedFailsAloneAndOutputsAreComplete) {
   const auto j = nlohmann::json::parse(ReadFile((out / "summary.json").string()));
   EXPECT_EQ(j.at("passed"), false);
   EXPECT_DOUBLE_EQ(j.at("metrics").at("payload_sum").get<double>(), 4.0);
+}
+
+TEST(RunScenario, ASeedThrowingSomethingThatIsNoStdExceptionFailsAlone) {
+  FakeScenario s;
+  s.throw_int_on = 2;
+  RunOptions options;
+  options.seeds = {1, 2, 3};
+  const fs::path out = Scratch("int");
+  const ScenarioSummary summary = RunScenario(s, options, out);
+  EXPECT_EQ(s.ran, (std::vector<int>{1, 2, 3}));  // the seed after it still ran
+  EXPECT_NEAR(summary.metrics.at("runs_completed"), 2.0 / 3.0, 1e-12);
+  const auto second = nlohmann::json::parse(Lines(ReadFile((out / "runs.jsonl").string()))[1]);
+  EXPECT_EQ(second.at("completed"), false);
+  EXPECT_EQ(second.at("failure_reason"), "an exception that is not a std::exception");
 }
 
 TEST(RunScenario, ASubsetOfSeedsGivesTheSameSeedNumbersAsTheFullRun) {
