@@ -37,7 +37,7 @@ elseif(TESTBED_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco dnn)
 
 # Warnings are strict per target, not global, so third-party headers stay quiet.
 add_library(testbed_warnings INTERFACE)

@@ -14,6 +14,7 @@ set(CMAKE_DISABLE_FIND_PACKAGE_VTK TRUE)
 find_package(PCL 1.10 REQUIRED QUIET COMPONENTS common io filters kdtree search sample_consensus features
   segmentation registration)
 find_package(Ceres REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # The plain message types perception/ takes in (camera calibration, RGB-D frames, keypoint and box detections):
 # what a camera driver or a detector hands over, and what the simulator produces. Types only, in their own
@@ -46,6 +47,7 @@ add_library(testbed_perception
   src/laser_localization.cc
   src/part_pose_estimator.cc
   src/pose_error.cc
+  src/learned_keypoint_detector.cc
 )
 add_library(testbed::perception ALIAS testbed_perception)
 # GCC 12 reports -Warray-bounds inside Eigen's umeyama as PCL's TransformationEstimationSVD (used by
@@ -57,4 +59,5 @@ target_include_directories(testbed_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 target_compile_definitions(testbed_perception PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(testbed_perception
   PUBLIC testbed::perception_messages Eigen3::Eigen opencv_core opencv_imgproc testbed::common
-  PRIVATE testbed_warnings ${PCL_LIBRARIES} Ceres::ceres opencv_calib3d opencv_aruco)
+  PRIVATE testbed_warnings ${PCL_LIBRARIES} Ceres::ceres opencv_calib3d opencv_aruco opencv_dnn
+    nlohmann_json::nlohmann_json)

@@ -33,4 +33,5 @@ add_subdirectory(furniture)
 add_subdirectory(wheelchair)
 add_subdirectory(dataset_cell)
 add_subdirectory(mobile_manipulator)
+add_subdirectory(keypoint_dataset)
 add_subdirectory(cli)  # last: it registers every system declared above

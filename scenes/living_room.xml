@@ -5,6 +5,10 @@
      walls 3/3 so that furniture cannot pass through them. -->
 <mujoco model="living_room">
   <option timestep="0.002"/>
+  <!-- Room for the contacts of the keypoint datasets' overlap checks (scenarios/keypoint_dataset/), where a candidate
+       pose can put one piece of furniture through another: MuJoCo's default buffers (100 contacts, 500 constraint rows)
+       overflow with a warning. -->
+  <size nconmax="1000" njmax="5000"/>
   <!-- MuJoCo scales map/znear and map/zfar by the model extent; fixing the extent at 1 makes them metres
        (near 0.01 m, far 50 m) whatever furniture the composer adds. -->
   <statistic extent="1" center="0 0 1"/>

@@ -12,6 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libbullet-dev
   python3 python3-yaml   # the CLI tests read summary.json and the Kubernetes manifests with Debian's python3
+  python3-torch python3-onnx python3-numpy python3-pil  # training the learned detectors (scripts/train/)
   slurm-wlm munge        # the Slurm job-array test starts a private single-node cluster (tests/scenarios/cluster_slurm_test.sh)
 )
 

@@ -18,6 +18,8 @@ add_library(testbed_sim STATIC
   src/offscreen_renderer.cc
   src/depth_sensor_model.cc
   src/specular_depth_model.cc
+  src/keypoint_labels.cc
+  src/appearance_randomiser.cc
   src/simulated_keypoint_detector.cc
   src/simulated_omni_drive.cc
   src/simulated_arm.cc

@@ -10,29 +10,14 @@ SimulatedKeypointDetector::SimulatedKeypointDetector(std::vector<DetectableObjec
                                                      SimulatedKeypointDetectorConfig config)
     : objects_(std::move(objects)), classes_(std::move(classes)), config_(config) {}
 
-namespace {
-
-bool SegmentationShows(const World& world, const cv::Mat& seg, int u, int v, int w, int instance_body) {
-  const mjModel* m = world.model();
-  for (int r = std::max(0, v - w); r <= std::min(seg.rows - 1, v + w); ++r) {
-    for (int c = std::max(0, u - w); c <= std::min(seg.cols - 1, u + w); ++c) {
-      const int geom = seg.at<int>(r, c);
-      if (geom >= 0 && world.InstanceOfBody(m->geom_bodyid[geom]) == instance_body) return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
-
 std::vector<perception::KeypointDetection> SimulatedKeypointDetector::Detect(
     const World& world, const RenderedImages& img, const perception::CameraCalibration& cal, uint64_t seed,
     DetectorGroundTruth* truth) const {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  const Eigen::Isometry3d X_camera_world = cal.X_world_camera.inverse();
   const auto& K = cal.intrinsics;
+  const KeypointVisibilityConfig visibility{config_.visibility_depth_tolerance_m, config_.visibility_window_px};
   std::vector<perception::KeypointDetection> out;
 
   for (const auto& obj : objects_) {
@@ -41,20 +26,15 @@ std::vector<perception::KeypointDetection> SimulatedKeypointDetector::Detect(
     det.keypoints.resize(obj.keypoint_sites.size());
     int visible = 0;
     double depth_sum = 0.0;
-    std::vector<bool> is_visible(obj.keypoint_sites.size(), false);
-    std::vector<Eigen::Vector2d> uv(obj.keypoint_sites.size());
-    for (size_t k = 0; k < obj.keypoint_sites.size(); ++k) {
-      const Eigen::Vector3d p = X_camera_world * world.SitePosition(obj.keypoint_sites[k]);
-      if (p.z() <= 0.05) continue;
-      uv[k] = K.Project(p);
-      const int u = static_cast<int>(std::lround(uv[k].x())), v = static_cast<int>(std::lround(uv[k].y()));
-      if (u < 0 || v < 0 || u >= K.width || v >= K.height) continue;
-      const float rendered = img.depth.at<float>(v, u);
-      if (rendered > 0.0f && rendered < p.z() - config_.visibility_depth_tolerance_m) continue;  // occluded
-      if (!SegmentationShows(world, img.segmentation, u, v, config_.visibility_window_px, obj.body)) continue;
+    const std::vector<KeypointLabel> labels = LabelKeypoints(world, img, cal, obj, visibility);
+    std::vector<bool> is_visible(labels.size(), false);
+    std::vector<Eigen::Vector2d> uv(labels.size());
+    for (size_t k = 0; k < labels.size(); ++k) {
+      uv[k] = labels[k].uv;
+      if (!labels[k].visible) continue;
       is_visible[k] = true;
       ++visible;
-      depth_sum += p.z();
+      depth_sum += labels[k].depth_m;
     }
     if (truth) truth->visible_keypoints[obj.instance] = visible;
     if (visible < config_.min_visible_keypoints) continue;

@@ -46,6 +46,14 @@ target_include_directories(behaviour_diagram_demo PRIVATE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(behaviour_diagram_demo PRIVATE testbed::mobile_manipulator yaml-cpp testbed_warnings)
 testbed_scenario_test(mobile_manipulator hand_eye_task_test testbed::mobile_manipulator opencv_imgcodecs)
 
+testbed_scenario_test(keypoint_dataset scoring_test testbed::keypoint_dataset)
+# The training script end to end on a tiny rendered set: render, train one epoch, export, load and evaluate in C++
+# (issue 11 item 2: the script cannot rot). Needs Debian's python3-torch (scripts/setup.sh installs it).
+add_test(NAME scenarios.keypoint_dataset.train_smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/keypoint_dataset/train_smoke_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/train_smoke_scratch)
+set_tests_properties(scenarios.keypoint_dataset.train_smoke PROPERTIES TIMEOUT 600)
+
 # Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
 add_test(NAME scenarios.cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>

@@ -238,6 +238,48 @@ sed 's/transitions: {succeeded: finished, failed: failed}/transitions: {succeede
   | sed "s#scene: ../../scenes/workshop.xml#scene: $repo/scenes/workshop.xml#" >"$bad_mm"
 expect_bad_input aimm_unknown_target "$bad_mm" "behaviour.states[7].transitions.succeeded" run "$bad_mm"
 
+# The learned keypoint detector (issue 11): weights missing or corrupt, a card whose classes do not match the network's
+# output, a class without a keypoint set, and a simulated detector's setting on a learned one.
+card="$repo/models/detectors/furniture_keypoints.json"
+learned_scenario() {  # $1: the model card
+  valid_scenario "$scene" | sed "s#^control: #detector: {kind: learned, model: $1}\ncontrol: #"
+}
+mkdir -p "$scratch/cards"
+printf '{"format": "testbed-keypoint-centernet-1", "onnx": "no_such.onnx"' >"$scratch/cards/corrupt.json"
+learned_scenario "$scratch/cards/corrupt.json" >"$scratch/learned_corrupt_card.yaml"
+expect_bad_input learned_corrupt_card "$scratch/cards/corrupt.json" "file" run "$scratch/learned_corrupt_card.yaml"
+sed 's#"onnx": "furniture_keypoints.onnx"#"onnx": "no_such.onnx"#' "$card" >"$scratch/cards/missing_weights.json"
+learned_scenario "$scratch/cards/missing_weights.json" >"$scratch/learned_missing_weights.yaml"
+expect_bad_input learned_missing_weights "$scratch/cards/missing_weights.json" "onnx" run "$scratch/learned_missing_weights.yaml"
+head -c 4000 "$repo/models/detectors/furniture_keypoints.onnx" >"$scratch/cards/truncated.onnx"
+sed 's#"onnx": "furniture_keypoints.onnx"#"onnx": "truncated.onnx"#' "$card" >"$scratch/cards/corrupt_weights.json"
+learned_scenario "$scratch/cards/corrupt_weights.json" >"$scratch/learned_corrupt_weights.yaml"
+expect_bad_input learned_corrupt_weights "$scratch/cards/truncated.onnx" "onnx" run "$scratch/learned_corrupt_weights.yaml"
+cp "$repo/models/detectors/furniture_keypoints.onnx" "$scratch/cards/"
+/usr/bin/python3 - "$card" "$scratch/cards" <<'PY'
+import json, sys
+card = json.load(open(sys.argv[1]))
+shape = dict(card); shape["classes"] = card["classes"][:2]          # one class fewer than the network outputs
+json.dump(shape, open(sys.argv[2] + "/shape.json", "w"))
+empty = json.loads(json.dumps(card)); empty["classes"][1]["keypoints"] = []  # a class without a keypoint set
+json.dump(empty, open(sys.argv[2] + "/no_keypoints.json", "w"))
+PY
+learned_scenario "$scratch/cards/shape.json" >"$scratch/learned_shape.yaml"
+expect_bad_input learned_output_shape "$scratch/cards/shape.json" "classes" run "$scratch/learned_shape.yaml"
+learned_scenario "$scratch/cards/no_keypoints.json" >"$scratch/learned_no_keypoints.yaml"
+expect_bad_input learned_class_without_keypoints "$scratch/cards/no_keypoints.json" "classes[1].keypoints" \
+  run "$scratch/learned_no_keypoints.yaml"
+valid_scenario "$scene" | sed "s#^control: #detector: {kind: learned, model: $card, pixel_noise_px: 2}\ncontrol: #" \
+  >"$scratch/learned_simulated_key.yaml"
+expect_bad_input learned_simulated_key "$scratch/learned_simulated_key.yaml" "detector.pixel_noise_px" \
+  run "$scratch/learned_simulated_key.yaml"
+# Keypoint datasets: an unknown layout, and an evaluated model that does not exist.
+kd="$repo/scenarios/keypoint_dataset/furniture_heldout.yaml"
+sed 's/^layout: scatter/layout: scattered/' "$kd" | sed "s#\.\./\.\./#$repo/#g" >"$scratch/kd_layout.yaml"
+expect_bad_input keypoint_dataset_layout "$scratch/kd_layout.yaml" "layout" run "$scratch/kd_layout.yaml"
+sed "s#\.\./\.\./#$repo/#g" "$kd" | sed 's#furniture_keypoints.json#no_such_card.json#' >"$scratch/kd_model.yaml"
+expect_bad_input keypoint_dataset_model "$scratch/kd_model.yaml" "evaluate.model" run "$scratch/kd_model.yaml"
+
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

@@ -16,7 +16,9 @@ foreach(name
     simulated_differential_drive_test
     world_queries_test
     simulated_laser_test
-    workshop_scene_test)
+    workshop_scene_test
+    appearance_randomiser_test
+    keypoint_labels_test)
   add_executable(sim_${name} ${name}.cc)
   # The deployable libraries too: some tests check the simulator against them (e.g. the drive's kinematics).
   target_link_libraries(sim_${name} PRIVATE testbed::sim testbed::control testbed::perception testbed::mujoco_gtest_main

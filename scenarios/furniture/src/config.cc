@@ -53,7 +53,27 @@ common::PlanarPose ReadPose(const std::string& file, const std::string& path, co
   return {r.x.min, r.y.min, common::WrapAngle(r.yaw.min)};
 }
 
-void ReadDetector(Fields f, sim::SimulatedKeypointDetectorConfig* d) {
+void ReadDetector(Fields f, FurnitureScenarioConfig* c) {
+  c->detector_kind = yaml_detail::ReadParsed(f, "kind", "simulated", ParseDetectorKind);
+  sim::SimulatedKeypointDetectorConfig* d = &c->detector;
+  const bool learned = c->detector_kind == DetectorKind::kLearned;
+  // Each kind's own keys only: a simulated error rate on a learned detector would silently do nothing.
+  for (const char* key : {"pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",
+                          "far_pixel_noise_per_m", "instance_miss_rate", "class_confusion_rate",
+                          "false_instances_per_frame"}) {
+    if (learned && f.Has(key)) f.Fail(f.Path(key), "is a simulated detector's setting (detector.kind is learned)");
+  }
+  for (const char* key : {"model", "centre_threshold", "keypoint_threshold", "snap_radius_cells"}) {
+    if (!learned && f.Has(key)) f.Fail(f.Path(key), "is a learned detector's setting (set detector.kind: learned)");
+  }
+  if (learned) {
+    auto& l = c->learned_detector;
+    l.model_card = (fs::path(f.file()).parent_path() / f.Required<std::string>("model")).lexically_normal().string();
+    if (!yaml_detail::IsRegularFile(l.model_card)) f.Fail(f.Path("model"), "no such file: " + l.model_card);
+    l.decoder.centre_threshold = f.Rate("centre_threshold", l.decoder.centre_threshold);
+    l.decoder.keypoint_threshold = f.Rate("keypoint_threshold", l.decoder.keypoint_threshold);
+    l.decoder.snap_radius_cells = f.Positive("snap_radius_cells", l.decoder.snap_radius_cells);
+  }
   d->pixel_noise_px = f.NonNegative("pixel_noise_px", d->pixel_noise_px);
   d->keypoint_miss_rate = f.Rate("keypoint_miss_rate", d->keypoint_miss_rate);
   d->far_range_start_m = f.NonNegative("far_range_start_m", d->far_range_start_m);
@@ -122,6 +142,12 @@ void ReadCamera(Fields f, CameraConfig* c) {
 
 }  // namespace
 
+DetectorKind ParseDetectorKind(const std::string& name) {
+  if (name == "simulated") return DetectorKind::kSimulated;
+  if (name == "learned") return DetectorKind::kLearned;
+  throw std::invalid_argument("unknown detector kind '" + name + "' (expected simulated or learned)");
+}
+
 FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
   FurnitureScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "furniture",
@@ -135,10 +161,10 @@ FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
   if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise", "multisamples"}), &c.camera);
   c.calibration_error = ReadCalibrationError(f, "calibration");
   if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector"),
-                        {"pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",
+                        {"kind", "model", "centre_threshold", "keypoint_threshold", "snap_radius_cells", "pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",
                          "far_pixel_noise_per_m", "instance_miss_rate", "class_confusion_rate",
                          "false_instances_per_frame", "visibility_depth_tolerance_m", "min_visible_keypoints"}),
-                 &c.detector);
+                 &c);
   if (f.Has("perception")) ReadPerception(Fields(path, "perception", f.Node("perception"), {"registration", "lifting", "min_keypoint_score", "max_tilt_deg", "tracker"}),
                    &c.estimator, &c.tracker);
 

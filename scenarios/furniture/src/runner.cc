@@ -15,6 +15,7 @@
 #include "scenarios/core/stated_calibration.h"
 #include "sim/depth_sensor_model.h"
 #include "sim/frame_hash.h"
+#include "sim/keypoint_labels.h"
 #include "sim/simulated_keypoint_detector.h"
 #include "sim/simulated_omni_drive.h"
 #include "scenarios/core/stream_seed.h"
@@ -54,8 +55,12 @@ struct FurnitureRunner::Impl {
   std::vector<Robot> robots;
   std::vector<perception::KeypointModel> class_models;
   std::unique_ptr<perception::KeypointPoseEstimator> estimator;
-  std::unique_ptr<sim::SimulatedKeypointDetector> detector;
+  std::vector<sim::DetectableObject> detectable;
+  std::unique_ptr<sim::SimulatedKeypointDetector> detector;       // detector.kind: simulated
+  std::unique_ptr<perception::LearnedKeypointDetector> learned;  // detector.kind: learned, on `renderer`'s colour
+  std::unique_ptr<sim::OffscreenRenderer> exact;  // learned: single-sampled depth and ids beside the colour image
   std::unique_ptr<perception::TrackBinding> binding;  // which track is which robot's object
+  sim::KeypointVisibilityConfig visibility;            // the simulated detector's rule, for the truth trace
 
   static sim::SceneSpec Spec(const FurnitureScenarioConfig& c) {
     sim::SceneSpec s;
@@ -93,7 +98,6 @@ struct FurnitureRunner::Impl {
 
     // One benchmark keypoint set per class, read from the first instance of the class in the scene
     // (perception receives it as the class's CAD-derived calibration data, never the live pose).
-    std::vector<sim::DetectableObject> detectable;
     auto add_object = [&](const std::string& instance, const std::string& model) {
       const auto sites = world.KeypointSites(instance);
       if (sites.empty()) return;  // clutter without a keypoint set is not detectable
@@ -107,7 +111,15 @@ struct FurnitureRunner::Impl {
       if (!r.carried_name.empty()) add_object(r.carried_name, r.carried_model);
     }
     estimator = std::make_unique<perception::KeypointPoseEstimator>(class_models, c.estimator);
-    detector = std::make_unique<sim::SimulatedKeypointDetector>(detectable, class_models, c.detector);
+    visibility = {c.detector.visibility_depth_tolerance_m, c.detector.visibility_window_px};
+    if (c.detector_kind == DetectorKind::kSimulated) {
+      detector = std::make_unique<sim::SimulatedKeypointDetector>(detectable, class_models, c.detector);
+    } else {
+      learned = std::make_unique<perception::LearnedKeypointDetector>(c.learned_detector.model_card,
+                                                                      c.learned_detector.decoder);
+      learned->CheckClasses(class_models);
+      exact = std::make_unique<sim::OffscreenRenderer>(gl, world, c.camera.width, c.camera.height, sim::RendererOptions{0});
+    }
 
     for (const auto& rc : config.robots) {  // robots point into our copy
       Robot r;
@@ -174,6 +186,9 @@ FurnitureRunner::FurnitureRunner(const FurnitureScenarioConfig& config, sim::GlC
     impl_ = std::make_unique<Impl>(config, gl);
   } catch (const sim::SceneError&) {
     throw;
+  } catch (const perception::ModelFileError& e) {
+    // The learned detector's files: the error names them, and which scenario field brought them in.
+    throw ScenarioError(e.file(), e.field(), e.detail() + " (detector.model of " + config.file + ")");
   } catch (const std::invalid_argument& e) {
     // The perception libraries validate their own configuration; their complaint is about the
     // scenario file's perception settings.
@@ -237,7 +252,19 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
   for (int step = 0; step <= total_steps; ++step) {
     const double t = s.world.time();
     if (step % steps_per_frame == 0) {
-      if (hook) {
+      if (s.learned) {
+        // The learned detector reads the camera's colour image; depth and ids come from a single-sampled pass (the
+        // depth camera's image, and the ground truth of what could be seen, for scoring).
+        {
+          perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
+          s.renderer.RenderRgbd(s.world.data(), s.camera_id, &images);
+        }
+        perception::StageTimer::ScopedStage st(&timer, "render_depth_segmentation");
+        sim::RenderedImages exact;
+        s.exact->RenderDepthSegmentation(s.world.data(), s.camera_id, &exact);
+        images.depth = exact.depth;
+        images.segmentation = exact.segmentation;
+      } else if (hook) {
         // A frame hook may read the colour image (saved frames): render it, then the segmentation.
         {
           perception::StageTimer::ScopedStage st(&timer, "render_rgbd");
@@ -254,11 +281,20 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
       if (frames_hash.Wants()) {  // what the loop reads, the same with or without a hook
         frames_hash.Add(images.depth);
         frames_hash.Add(images.segmentation);
+        if (s.learned) frames_hash.Add(images.rgb);
         frames_hash.EndFrame();
       }
       sim::DetectorGroundTruth truth;
       std::vector<perception::KeypointDetection> detections;
-      {
+      if (s.learned) {
+        detections = s.learned->Detect(images.rgb, &timer);
+        // What could be seen, by the simulated detector's rule: scoring only.
+        for (const auto& obj : s.detectable) {
+          int visible = 0;
+          for (const auto& l : sim::LabelKeypoints(s.world, images, truth_calibration, obj, s.visibility)) visible += l.visible;
+          truth.visible_keypoints[obj.instance] = visible;
+        }
+      } else {
         perception::StageTimer::ScopedStage st(&timer, "detection_simulated");
         detections = s.detector->Detect(s.world, images, truth_calibration, StreamSeed(seed, frame, 2), &truth);
       }

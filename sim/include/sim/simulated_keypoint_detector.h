@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "perception/types.h"
+#include "sim/keypoint_labels.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/world.h"
 
@@ -30,14 +31,6 @@ struct SimulatedKeypointDetectorConfig {
   double visibility_depth_tolerance_m = 0.05;
   int visibility_window_px = 1;              // segmentation checked in a (2w+1)^2 window
   int min_visible_keypoints = 3;             // fewer: the instance is not detectable
-};
-
-// One object the detector can see: its instance body and keypoint sites (class order).
-struct DetectableObject {
-  std::string instance;
-  std::string class_name;
-  int body = -1;
-  std::vector<int> keypoint_sites;
 };
 
 // Ground truth of what could be seen in a frame, for scoring (never given to perception).

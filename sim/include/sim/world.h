@@ -35,6 +35,9 @@ class World {
   explicit World(const SceneSpec& spec);
 
   const mjModel* model() const { return model_.get(); }
+  // For appearance only (sim/appearance_randomiser.h: colours, lights, camera placement of a rendered dataset);
+  // nothing may change the physics through it.
+  mjModel* mutable_model() { return model_.get(); }
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
   double time() const { return data_->time; }

@@ -13,6 +13,7 @@
 #include "control/planar_controller.h"
 #include "perception/constant_velocity_tracker.h"
 #include "perception/keypoint_pose_estimator.h"
+#include "perception/learned_keypoint_detector.h"
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
@@ -78,13 +79,25 @@ struct ScoringConfig {
   double settle_s = 3.0;
 };
 
+// Which keypoint detector the loop runs (`detector.kind`): the simulated one (sim/simulated_keypoint_detector.h, from
+// depth and segmentation) or the learned network on the rendered colour image (perception/learned_keypoint_detector.h).
+enum class DetectorKind { kSimulated, kLearned };
+DetectorKind ParseDetectorKind(const std::string& name);  // throws std::invalid_argument
+
+struct LearnedDetectorConfig {
+  std::string model_card;  // resolved path; required for kLearned
+  perception::LearnedKeypointDetectorConfig decoder;
+};
+
 struct FurnitureScenarioConfig : yaml_detail::ScenarioHead {
   double duration_s = 30.0;
   int seeds = 1;
   int ci_seeds = 1;
   CameraConfig camera;
   CalibrationErrorConfig calibration_error;  // what perception is told about the camera (scenarios/core/stated_calibration.h)
-  sim::SimulatedKeypointDetectorConfig detector;
+  DetectorKind detector_kind = DetectorKind::kSimulated;
+  sim::SimulatedKeypointDetectorConfig detector;  // kSimulated
+  LearnedDetectorConfig learned_detector;         // kLearned
   perception::KeypointPoseEstimatorConfig estimator;
   perception::TrackerConfig tracker;
   ControlConfig control;
