@@ -32,6 +32,7 @@ void TrackBinding::Update(const std::vector<Track>& tracks, double stamp) {
         if (!t.confirmed || t.class_name != objects_[i].class_name) continue;
         bool taken = false;
         for (size_t k = 0; k < state_.size(); ++k) taken = taken || (k != i && state_[k].track_id == t.id);
+        taken = taken || s.others.count(t.id) > 0;
         const double d = std::hypot(t.pose.x - ref.x, t.pose.y - ref.y);
         if (!taken && d < best) {
           best = d;
@@ -43,6 +44,14 @@ void TrackBinding::Update(const std::vector<Track>& tracks, double stamp) {
       s.last = t->pose;
       s.last_stamp = stamp;
       s.bound_once = true;
+      if (t->missed_frames == 0) {
+        for (const auto& o : tracks) {
+          if (o.id != t->id && o.missed_frames == 0 &&
+              std::hypot(o.pose.x - t->pose.x, o.pose.y - t->pose.y) > config_.distinct_m) {
+            s.others.insert(o.id);
+          }
+        }
+      }
     }
   }
 }

@@ -12,7 +12,7 @@ namespace perception {
 namespace {
 
 // Config used throughout: capture 0.6 m, growing at 0.5 m/s while lost.
-TrackBindingConfig Config() { return TrackBindingConfig{0.6, 0.5}; }
+TrackBindingConfig Config() { return TrackBindingConfig{0.6, 0.5, 0.3}; }
 
 Track MakeTrack(int id, const std::string& cls, double x, double y, bool confirmed = true) {
   Track t;
@@ -136,6 +136,32 @@ TEST(TrackBinding, ResetForgetsTheBindingAndItsLastEstimate) {
   binding.Reset();
   binding.Update({MakeTrack(1, "chair", 2.0, 0.0)}, 10.0);
   EXPECT_EQ(binding.track_id(0), -1);
+}
+
+TEST(TrackBinding, NeverTakesALookAlikeMeasuredBesideItsObject) {
+  // A static chair (track 7) stands 0.8 m from the robot's chair (track 1); both are measured in the same frames.
+  TrackBinding binding({Chair(0.0, 0.0)}, Config());
+  binding.Update({MakeTrack(1, "chair", 0.0, 0.0), MakeTrack(7, "chair", 0.8, 0.0)}, 0.0);
+  ASSERT_EQ(binding.track_id(0), 1);
+  // The robot's chair is lost behind the static one; 1 s later the static chair's track is within the grown radius
+  // (0.6 + 0.5 m) but is another object; a new track born where the robot's chair reappears is taken.
+  binding.Update({MakeTrack(7, "chair", 0.8, 0.0)}, 1.0);
+  EXPECT_EQ(binding.track_id(0), -1);
+  binding.Update({MakeTrack(7, "chair", 0.8, 0.0), MakeTrack(9, "chair", 0.9, 0.5)}, 1.2);
+  EXPECT_EQ(binding.track_id(0), 9);
+}
+
+TEST(TrackBinding, ACoastingBoundTrackDoesNotMarkTheOthers) {
+  // While the bound track coasts (no measurement this frame), a track measured elsewhere may still be the same
+  // object, e.g. a new track started after a jump: it is not ruled out.
+  TrackBinding binding({Chair(0.0, 0.0)}, Config());
+  binding.Update({MakeTrack(1, "chair", 0.0, 0.0)}, 0.0);
+  Track coasting = MakeTrack(1, "chair", 0.1, 0.0);
+  coasting.missed_frames = 3;
+  binding.Update({coasting, MakeTrack(5, "chair", 0.6, 0.0)}, 0.2);
+  EXPECT_EQ(binding.track_id(0), 1);
+  binding.Update({MakeTrack(5, "chair", 0.6, 0.0)}, 0.4);  // track 1 deleted
+  EXPECT_EQ(binding.track_id(0), 5);
 }
 
 }  // namespace
