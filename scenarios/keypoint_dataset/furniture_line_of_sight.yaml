@@ -21,4 +21,4 @@ objects:
   - {name: omnibot_b, model: omnibot, carries: {name: carried_chair_b, model: chair}, probability: 0.4}
 evaluate: {model: ../../models/detectors/furniture_keypoints.json}
 criteria:
-  - {metric: pck_chair, op: ">=", threshold: 0.90, reference: "occluded chairs; paper 000 Fig. 8 shows chairs handled in clutter (no number given)"}
+  - {metric: pck_chair, op: ">=", threshold: 0.95, reference: "issue 11 goal for held-out rendered rooms; paper 000 Table I chair PCK 95.2 %, Fig. 8 chairs in clutter"}
