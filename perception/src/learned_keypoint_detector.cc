@@ -140,6 +140,18 @@ void LearnedKeypointDetector::CheckClasses(const std::vector<KeypointModel>& cla
 
 namespace {
 
+// A peak: no 8-neighbour is higher.
+bool IsLocalMax(const float* heat, int w, int h, int x, int y) {
+  const float v = heat[y * w + x];
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int xx = x + dx, yy = y + dy;
+      if ((dx || dy) && xx >= 0 && yy >= 0 && xx < w && yy < h && heat[yy * w + xx] > v) return false;
+    }
+  }
+  return true;
+}
+
 // Sub-cell position of a heatmap peak: the 3x3 weighted centroid around it.
 cv::Point2d Refine(const float* heat, int w, int h, int x, int y) {
   double sx = 0, sy = 0, s = 0;
@@ -189,15 +201,7 @@ std::vector<KeypointDetection> LearnedKeypointDetector::Detect(const cv::Mat& rg
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const float v = heat[y * W + x];
-        if (v < config_.centre_threshold) continue;
-        bool is_max = true;
-        for (int dy = -1; dy <= 1 && is_max; ++dy) {
-          for (int dx = -1; dx <= 1 && is_max; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if ((dx || dy) && xx >= 0 && yy >= 0 && xx < W && yy < H && heat[yy * W + xx] > v) is_max = false;
-          }
-        }
-        if (is_max) peaks.push_back({c, x, y, v});
+        if (v >= config_.centre_threshold && IsLocalMax(heat, W, H, x, y)) peaks.push_back({c, x, y, v});
       }
     }
   }
@@ -215,15 +219,9 @@ std::vector<KeypointDetection> LearnedKeypointDetector::Detect(const cv::Mat& rg
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < W; ++x) {
         const float v = heat[y * W + x];
-        if (v < config_.keypoint_threshold) continue;
-        bool is_max = true;
-        for (int dy = -1; dy <= 1 && is_max; ++dy) {
-          for (int dx = -1; dx <= 1 && is_max; ++dx) {
-            const int xx = x + dx, yy = y + dy;
-            if ((dx || dy) && xx >= 0 && yy >= 0 && xx < W && yy < H && heat[yy * W + xx] > v) is_max = false;
-          }
+        if (v >= config_.keypoint_threshold && IsLocalMax(heat, W, H, x, y)) {
+          keypoint_peaks[ch].push_back({Refine(heat, W, H, x, y), v});
         }
-        if (is_max) keypoint_peaks[ch].push_back({Refine(heat, W, H, x, y), v});
       }
     }
   }
