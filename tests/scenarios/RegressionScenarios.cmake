@@ -29,7 +29,8 @@ endfunction()
 foreach(scenario
     furniture/track_occluded_chair
     furniture/two_chairs_swap
-    furniture/goal_distance_sweep)
+    furniture/goal_distance_sweep
+    furniture/two_chairs_swap_learned)
   add_scenario_regression_test(${scenario})
 endforeach()
 
@@ -49,6 +50,11 @@ foreach(scenario
     dataset_cell/fault_sensitivity)
   add_scenario_regression_test(${scenario})
 endforeach()
+
+# Keypoint datasets (kind: keypoint_dataset): the training set renders and is labelled (CI: 8 images). The held-out
+# sets (furniture_heldout, furniture_line_of_sight) carry the issue's detector goals as criteria, which the shipped
+# network does not meet yet (README, "Learned detectors"): they run in the suite, not as regression tests.
+add_scenario_regression_test(keypoint_dataset/furniture_train)
 
 # Mobile manipulator (kind: mobile_manipulator).
 foreach(scenario
