@@ -3,6 +3,7 @@
 // of rendering (the reference's "camera"), annotation (2D box + 3D box + 6DoF pose, reference 0.254 s) and
 // storage on this machine. A benchmark, not a test: it prints and asserts nothing.
 //   dataset_bench [--parts N] [--gl osmesa|egl] [--scenario FILE]
+#include "common/allocator_policy.h"
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "scenarios/dataset_cell/runner.h"
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   int parts = 2;
   std::string gl_name = "osmesa";
   std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/dataset_cell/reference_cell.yaml";

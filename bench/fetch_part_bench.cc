@@ -4,6 +4,7 @@
 // AMCL, planning and following, part pose, grasp planning) are what would run on the robot; rendering, the
 // simulated sensors and physics are the testbed's cost. A benchmark, not a test: it prints and asserts nothing.
 //   fetch_part_bench [--scenario FILE] [--gl osmesa|egl] [--seeds N]
+#include "common/allocator_policy.h"
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "sim/offscreen_renderer.h"
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   std::string gl_name = "osmesa";
   std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/mobile_manipulator/fetch_part.yaml";
   int seeds = 6;  // one of each part (the seeds' round-robin order)

@@ -8,6 +8,7 @@
 // For the dataset cell, which simulates no time, labelled samples per second instead (its CI parts, 240 samples).
 // A benchmark, not a test.
 //   loop_bench [--seed K] [--gl osmesa|egl] [SCENARIO.yaml ...]   (default: one scenario of each system)
+#include "common/allocator_policy.h"
 #include <unistd.h>
 
 #include <chrono>
@@ -31,6 +32,7 @@ bool IsRenderStage(const std::string& stage) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   int seed = 1;
   std::string gl_name = "osmesa";
   std::vector<std::string> files;

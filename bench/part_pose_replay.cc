@@ -10,6 +10,7 @@
 // writes for every estimate into frames/, and the fixtures of tests/perception/data) or <base>_depth.yml.gz
 // (cv::FileStorage `depth`, `depth_exact`). --png writes colour-mapped depth, |depth - depth_exact| and the
 // free-space violations of the estimate and of the true pose; --fixture converts one estimate to the test layout.
+#include "common/allocator_policy.h"
 #include <dirent.h>
 
 #include <Eigen/Geometry>
@@ -162,6 +163,7 @@ std::vector<Eigen::Isometry3d> WrongPoses(const perception::PartModel& model, co
 }  // namespace
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   std::string dir = std::string(TESTBED_SOURCE_DIR) + "/tests/perception/data";
   std::string png_dir;
   uint64_t seed = 1;

@@ -2,6 +2,7 @@
 // 432x368), beside the reference's Table IV (000_aeaa6fb15fb4acfc, Sec. V-B5), and the real-time factor of
 // furniture/two_chairs_swap on this machine. A benchmark, not a test: it prints and asserts nothing.
 //   pipeline_bench [--seconds S] [--gl osmesa|egl]
+#include "common/allocator_policy.h"
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -41,6 +42,7 @@ Row Measure(scenarios::FurnitureScenarioConfig c, sim::GlContext& gl, int width,
 }  // namespace
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   double seconds = 45.0;
   std::string gl_name = "osmesa";
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -4,6 +4,7 @@
 // choices in the runners (single-sampled buffers, colour read only where read, depth and segmentation from one
 // pass) follow from this table. A benchmark, not a test: it prints and asserts nothing.
 //   render_passes_bench [--frames N] [--gl osmesa|egl]
+#include "common/allocator_policy.h"
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -74,6 +75,7 @@ void MeasureRoom(sim::GlContext& gl, const char* room, const sim::SceneSpec& spe
 }  // namespace
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   int frames = 40;
   std::string gl_name = "osmesa";
   for (int i = 1; i + 1 < argc; i += 2) {

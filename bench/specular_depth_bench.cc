@@ -3,6 +3,7 @@
 // reflective pixels in view, so three frames: none, a part-sized patch (100 x 100 px, 3 %), and the whole frame (the
 // worst case). A benchmark, not a test: it prints and asserts nothing.
 //   specular_depth_bench [--frames N]
+#include "common/allocator_policy.h"
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,7 @@ double MsPerCall(int n, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   int frames = 200;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--frames")) frames = std::stoi(argv[i + 1]);

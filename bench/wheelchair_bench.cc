@@ -4,6 +4,7 @@
 // chair; rendering, the simulated detector, depth noise and physics are the testbed's cost. A benchmark, not a
 // test: it prints and asserts nothing.
 //   wheelchair_bench [--scenario FILE] [--gl osmesa|egl]
+#include "common/allocator_policy.h"
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -13,6 +14,7 @@
 #include "scenarios/wheelchair/runner.h"
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   std::string gl_name = "osmesa";
   std::string file = std::string(TESTBED_SOURCE_DIR) + "/scenarios/wheelchair/corridor_map.yaml";
   for (int i = 1; i + 1 < argc; i += 2) {

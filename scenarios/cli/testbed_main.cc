@@ -1,13 +1,15 @@
 // The `testbed` command line. It parses arguments and dispatches to the scenario core; it knows no system by
 // name (they register themselves through scenarios/cli/CMakeLists.txt).
 //   testbed run SCENARIO.yaml [--seeds N | --seed K|K-L|K,M] [--ci] [--out DIR] [--gl osmesa|egl] [--save-frames K]
-//                             [--baseline SUMMARY.json] [--jobs N]
+//                             [--baseline SUMMARY.json] [--jobs N] [--set PATH=VALUE ...]
+//   --set control.params.linear_speed_mps=0.3 sets a field of the file before it is loaded (its schema checks it)
 //   testbed run SCENARIO.yaml --shard K/N --out SHARD_DIR [...]   only seeds[i] with i % N == K, into a shard folder
 //                             (manifest.json, seeds/<seed>.json, runs.jsonl); rerunning it resumes. --shard-from-env N
 //                             takes K from SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN) or JOB_COMPLETION_INDEX
 //   testbed merge SHARD_DIR... --out DIR [--baseline SUMMARY.json]   the shards' seeds summarised as one run
 //   testbed dataset SCENARIO.yaml [...]     the same as run, for a file of kind dataset_cell
-//   testbed suite DIR [--ci] [--out DIR] [--jobs N] [...]   every *.yaml under DIR, one results table
+//   testbed suite DIR [--ci] [--out DIR] [--jobs N] [...]   every *.yaml under DIR (sweeps aside), one results table
+//   testbed sweep SWEEP.yaml [--ci] [--out DIR] [--jobs N]   a scenario at every point of a grid of field values
 //   testbed systems                         the registered kinds and their metrics
 // --jobs N runs N worker processes of this binary, each `run FILE --shard j/N` into DIR.partial/shards/j (its own GL
 // context), streams their progress lines and merges them into DIR: the same numbers as one process. A worker that
@@ -32,17 +34,24 @@
 #include <memory>
 #include <sstream>
 
+#include "common/allocator_policy.h"
 #include "registered_systems.h"
+#include "scenarios/core/scenario_overrides.h"
+#include "scenarios/core/sweep.h"
+#include "sweep_command.h"
+#include "workers.h"
 #include "scenarios/core/baseline.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/scenario_runner.h"
 #include "scenarios/core/shards.h"
 #include "scenarios/core/system_registry.h"
+#include "scenarios/core/text_format.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/scene_composer.h"
 
 namespace fs = std::filesystem;
 using namespace scenarios;
+using namespace scenarios::cli;
 
 namespace {
 
@@ -52,21 +61,10 @@ std::string SafeName(const std::string& s) {
   return o;
 }
 
-// The command line as a shell would take it back: arguments with anything but [A-Za-z0-9_./=:,+-] quoted.
+// The command line as a shell would take it back.
 std::string CommandLine(int argc, char** argv) {
   std::string out;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    const bool plain = !a.empty() && a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                         "0123456789_./=:,+-") == std::string::npos;
-    std::string q = a;
-    if (!plain) {
-      q = "'";
-      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      q += "'";
-    }
-    out += (i ? " " : "") + q;
-  }
+  for (int i = 0; i < argc; ++i) out += (i ? " " : "") + ShellQuote(argv[i]);
   return out;
 }
 
@@ -114,148 +112,6 @@ void PrintSystems(const SystemRegistry& registry) {
   }
 }
 
-// A worker of --jobs that did not finish its shard.
-class WorkerFailure : public std::runtime_error {
- public:
-  WorkerFailure(const std::string& what, bool bad_input) : std::runtime_error(what), bad_input_(bad_input) {}
-  bool bad_input() const { return bad_input_; }
-
- private:
-  bool bad_input_;
-};
-
-// What a --jobs worker is told besides its shard: the options that change results (the manifest checks them).
-struct WorkerOptions {
-  std::string file;
-  std::vector<int> seeds;
-  bool ci = false;
-  int save_frames = 0;
-  std::string gl, log_level;
-};
-
-std::string SeedSpec(const std::vector<int>& seeds) {
-  std::string s;
-  for (int x : seeds) s += (s.empty() ? "" : ",") + std::to_string(x);
-  return s;
-}
-
-// Runs `jobs` workers (`/proc/self/exe run FILE --shard j/N --out DIR/j`), forwarding their output line by line as
-// it comes, and waits for all. Throws WorkerFailure naming every worker that did not exit 0.
-void RunWorkers(const WorkerOptions& w, int jobs, const fs::path& shards_dir) {
-  struct Worker {
-    pid_t pid = -1;
-    int fd = -1;
-    std::string pending;
-  };
-  std::vector<Worker> workers(jobs);
-  std::fflush(stdout);
-  for (int j = 0; j < jobs; ++j) {
-    std::vector<std::string> args = {"testbed", "run", w.file, "--shard", std::to_string(j) + "/" + std::to_string(jobs),
-                                     "--out", (shards_dir / std::to_string(j)).string(), "--seed", SeedSpec(w.seeds),
-                                     "--gl", w.gl, "--log-level", w.log_level};
-    if (w.ci) args.push_back("--ci");
-    if (w.save_frames > 0) {
-      args.push_back("--save-frames");
-      args.push_back(std::to_string(w.save_frames));
-    }
-    int pipe_fd[2];
-    if (pipe(pipe_fd) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-    if (pid == 0) {
-      dup2(pipe_fd[1], STDOUT_FILENO);
-      dup2(pipe_fd[1], STDERR_FILENO);
-      close(pipe_fd[0]);
-      close(pipe_fd[1]);
-      std::vector<char*> argv;
-      for (auto& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      execv("/proc/self/exe", argv.data());
-      std::fprintf(stderr, "testbed: cannot start a worker: %s\n", std::strerror(errno));
-      _exit(127);
-    }
-    close(pipe_fd[1]);
-    workers[j].pid = pid;
-    workers[j].fd = pipe_fd[0];
-  }
-  // Forward whole lines; a worker's lines stay in its order (they name their shard: "[shard j/N <scenario>]").
-  int open_pipes = jobs;
-  while (open_pipes > 0) {
-    std::vector<pollfd> fds;
-    std::vector<int> which;
-    for (int j = 0; j < jobs; ++j) {
-      if (workers[j].fd >= 0) {
-        fds.push_back({workers[j].fd, POLLIN, 0});
-        which.push_back(j);
-      }
-    }
-    if (poll(fds.data(), fds.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    }
-    for (size_t i = 0; i < fds.size(); ++i) {
-      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      Worker& wk = workers[which[i]];
-      char buf[4096];
-      const ssize_t n = read(wk.fd, buf, sizeof buf);
-      if (n > 0) {
-        wk.pending.append(buf, n);
-        for (size_t nl; (nl = wk.pending.find('\n')) != std::string::npos;) {
-          std::fwrite(wk.pending.data(), 1, nl + 1, stdout);
-          wk.pending.erase(0, nl + 1);
-        }
-        std::fflush(stdout);
-      } else if (n == 0 || errno != EINTR) {
-        if (!wk.pending.empty()) std::printf("%s\n", wk.pending.c_str());
-        close(wk.fd);
-        wk.fd = -1;
-        --open_pipes;
-      }
-    }
-  }
-  std::string failures;
-  bool bad_input = false;
-  for (int j = 0; j < jobs; ++j) {
-    int status = 0;
-    while (waitpid(workers[j].pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    std::string what;
-    if (WIFSIGNALED(status)) {
-      what = std::string("died of signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-    } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-      bad_input = bad_input || WEXITSTATUS(status) == 2;
-      what = "exited " + std::to_string(WEXITSTATUS(status));
-    }
-    if (!what.empty()) {
-      failures += (failures.empty() ? "" : "; ") + std::string("worker ") + std::to_string(j) + "/" + std::to_string(jobs) +
-                  " (pid " + std::to_string(workers[j].pid) + ") " + what;
-    }
-  }
-  if (!failures.empty()) {
-    throw WorkerFailure(failures + ". The seeds they finished are kept in " + shards_dir.string() +
-                            "; the same command again resumes them", bad_input);
-  }
-}
-
-// --jobs: the scenario's seeds in `jobs` worker processes, merged into `final_dir` as one run.
-ScenarioSummary RunInWorkers(const Scenario& scenario, const WorkerOptions& w, int jobs, SummaryOptions summary_options,
-                             const fs::path& final_dir) {
-  // DIR.partial is kept: its shards/ hold what an earlier, interrupted run of the same command finished.
-  OutputDir out(final_dir, OutputDir::Staging::kKeep);
-  const fs::path shards_dir = out.staging() / "shards";
-  for (const auto& e : fs::directory_iterator(out.staging())) {
-    if (e.path() != shards_dir) fs::remove_all(e.path());  // an interrupted merge's copies
-  }
-  RunWorkers(w, jobs, shards_dir);
-  std::vector<fs::path> dirs;
-  for (int j = 0; j < jobs; ++j) dirs.push_back(shards_dir / std::to_string(j));
-  const std::vector<ShardManifest> manifests = CheckShards(dirs);
-  const ScenarioSummary summary = MergeShards(scenario, dirs, manifests, summary_options, out);
-  fs::remove_all(shards_dir);
-  out.Commit();
-  return summary;
-}
-
 // --shard-from-env N: K from the array job's index (SLURM counts from --array's first index, Kubernetes'
 // Indexed Jobs from 0).
 // An environment variable that must hold a whole number >= 0: anything else (empty, "3a") names the variable, so a
@@ -291,7 +147,7 @@ static int Main(int argc, char** argv) {
   app.require_subcommand(1);
   std::string scenario_file, suite_dir, out_dir, gl_name = "osmesa", log_level = "info", seed_spec, baseline_file;
   std::string shard_spec;
-  std::vector<std::string> merge_dirs;
+  std::vector<std::string> merge_dirs, set_args;
   int seeds = 0, save_frames = 0, jobs = 1, shard_from_env = 0;
   bool ci = false;
   auto* run = app.add_subcommand("run", "run one scenario (any kind: " + registry.KindList() + ")");
@@ -317,6 +173,9 @@ static int Main(int argc, char** argv) {
         ->check(CLI::Range(1, 256))
         ->excludes(shard)
         ->excludes(from_env);
+    sub->add_option("--set", set_args,
+                    "PATH=VALUE: set a field of the scenario file before it is loaded (a dotted path such as "
+                    "control.params.linear_speed_mps or criteria[0].threshold; the value is YAML); repeatable");
   }
   for (auto* sub : {run, dataset, merge}) {
     sub->add_option("--baseline", baseline_file,
@@ -327,7 +186,14 @@ static int Main(int argc, char** argv) {
   suite->add_option("dir", suite_dir, "folder of scenario YAML files")->required();
   suite->add_option("--jobs", jobs, "run each scenario's seeds in N worker processes (default 1: this process)")
       ->check(CLI::Range(1, 256));
+  auto* sweep = app.add_subcommand("sweep", "run a scenario at every point of a grid (or list) of field values");
+  std::string sweep_file;
+  sweep->add_option("sweep", sweep_file, "sweep YAML (kind: sweep)")->required();
+  sweep->add_option("--jobs", jobs, "run each point's seeds in N worker processes (default 1: this process)")
+      ->check(CLI::Range(1, 256));
   auto* systems = app.add_subcommand("systems", "list the scenario kinds and their metrics");
+  sweep->add_option("--out", out_dir, "output folder (default: out/<sweep name>)");
+  sweep->add_flag("--ci", ci, "every point in the CI form: the sweep's ci_seeds (else the scenario's)");
   for (auto* sub : {run, dataset, suite}) {
     sub->add_option("--out", out_dir, "output folder (default: out/<scenario name>)");
     sub->add_option("--save-frames", save_frames, "write every K-th camera frame of the first seed to DIR/frames")
@@ -335,7 +201,7 @@ static int Main(int argc, char** argv) {
     sub->add_flag("--ci", ci, "the CI form: the scenario's `ci_seeds` (datasets: `ci_parts`), the same criteria");
   }
   merge->add_option("--out", out_dir, "output folder of the merged run")->required();
-  for (auto* sub : {run, dataset, suite, merge}) {
+  for (auto* sub : {run, dataset, suite, merge, sweep}) {
     sub->add_option("--log-level", log_level, "info (default) or debug (per-frame measurements and tracks)")
         ->check(CLI::IsMember({"info", "debug"}));
     sub->add_option("--gl", gl_name, "rendering backend: osmesa (default) or egl")->check(CLI::IsMember({"osmesa", "egl"}));
@@ -354,6 +220,31 @@ static int Main(int argc, char** argv) {
   spdlog::set_level(log_level == "debug" ? spdlog::level::debug : spdlog::level::info);
 
   const std::string command = CommandLine(argc, argv);
+  if (sweep->parsed()) {
+    try {
+      SweepCommandOptions o;
+      o.file = sweep_file;
+      o.out_dir = out_dir;
+      o.gl = gl_name;
+      o.log_level = log_level;
+      o.command = command;
+      o.ci = ci;
+      o.jobs = jobs;
+      return RunSweepCommand(registry, o);
+    } catch (const sim::SceneError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    } catch (const ScenarioError& e) {
+      std::cerr << e.what() << "\n";
+      return 2;
+    } catch (const WorkerFailure& e) {
+      std::cerr << "testbed: " << e.what() << "\n";
+      return e.bad_input() ? 2 : 3;
+    } catch (const std::exception& e) {
+      std::cerr << "testbed: internal error: " << e.what() << "\n";
+      return 3;
+    }
+  }
   if (merge->parsed()) {
     try {
       // The shards say which file and seeds they are of; their seeds are loaded, not run (Prepare still runs: a
@@ -361,7 +252,15 @@ static int Main(int argc, char** argv) {
       const std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
       const std::vector<ShardManifest> manifests = CheckShards(dirs);
       const ShardManifest& m = manifests.front();
-      std::unique_ptr<Scenario> scenario = registry.Load(m.scenario_file);
+      std::vector<FieldOverride> overrides;
+      for (const std::string& t : m.overrides) {
+        overrides.push_back(ParseOverride((dirs.front() / "manifest.json").string(), "overrides", t));
+      }
+      std::unique_ptr<Scenario> scenario;
+      {
+        ScopedOverrides scope(m.scenario_file, overrides);
+        scenario = registry.Load(m.scenario_file);
+      }
       if (FileContentHash(m.scenario_file) != m.file_hash) {
         throw ScenarioError((dirs.front() / "manifest.json").string(), "file_hash",
                             "the shards ran another version of " + m.scenario_file + " than the one there now");
@@ -408,7 +307,12 @@ static int Main(int argc, char** argv) {
       return 2;
     }
     for (const auto& e : fs::recursive_directory_iterator(suite_dir)) {
-      if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path().string());
+      if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
+      if (IsSweepFile(e.path().string())) {
+        spdlog::info("{}: a sweep, not run by the suite (testbed sweep {})", e.path().string(), e.path().string());
+        continue;
+      }
+      files.push_back(e.path().string());
     }
     std::sort(files.begin(), files.end());
     if (files.empty()) {
@@ -422,7 +326,10 @@ static int Main(int argc, char** argv) {
     // file costs seconds, not the whole suite, and bad input never leaves an output folder behind.
     std::vector<std::unique_ptr<Scenario>> scenarios;
     std::vector<std::vector<int>> seed_lists;
+    std::vector<FieldOverride> overrides;
+    for (const std::string& t : set_args) overrides.push_back(ParseOverride(files.front(), "--set", t));
     for (const auto& f : files) {
+      ScopedOverrides scope(f, overrides);
       scenarios.push_back(registry.Load(f));
       if (dataset->parsed() && scenarios.back()->info().kind != "dataset_cell") {
         throw ScenarioError(f, "kind", "`testbed dataset` takes a file of kind dataset_cell, this is '" +
@@ -453,8 +360,10 @@ static int Main(int argc, char** argv) {
 
     if (sharded) {
       Scenario& scenario = *scenarios.front();
+      std::vector<std::string> override_texts;
+      for (const FieldOverride& o : overrides) override_texts.push_back(OverrideText(o));
       const ShardManifest manifest = MakeManifest(scenario, seed_lists.front(), shard.first, shard.second, ci,
-                                                  save_frames, gl_name);
+                                                  save_frames, gl_name, override_texts);
       RunShard(scenario, manifest, out_dir, "shard " + shard_spec + " ");
       spdlog::info("[shard {} {}] done: {} {}s of {} in {} (testbed merge joins the shards)", shard_spec,
                    scenario.info().name, manifest.slice.size(), scenario.info().seed_noun, manifest.seeds.size(),
@@ -473,7 +382,8 @@ static int Main(int argc, char** argv) {
       options.command = command;
       options.baseline = baseline.get();
       if (jobs > 1) {
-        WorkerOptions w{files[i], seed_lists[i], ci, save_frames, gl_name, log_level};
+        WorkerOptions w{files[i], seed_lists[i], ci, save_frames, gl_name, log_level, {}};
+        for (const FieldOverride& o : overrides) w.overrides.push_back(OverrideText(o));
         SummaryOptions summary_options;
         summary_options.command = command;
         summary_options.baseline = baseline.get();
@@ -513,6 +423,7 @@ static int Main(int argc, char** argv) {
 // that its loader never declared: std::logic_error; or something that is not a std::exception) is an internal error,
 // exit 3 with its message, never an abort. User mistakes are exit 2 with file and field (inside Main).
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();
   try {
     return Main(argc, argv);
   } catch (const std::exception& e) {

@@ -29,6 +29,8 @@ add_library(testbed_scenario_core STATIC
   src/baseline.cc
   src/seed_files.cc
   src/shards.cc
+  src/scenario_overrides.cc
+  src/sweep.cc
   ${revision_cc}
 )
 add_dependencies(testbed_scenario_core testbed_build_revision)

@@ -7,6 +7,7 @@ add_library(testbed_reporting STATIC
   src/format.cc
   src/html_page.cc
   src/tum.cc
+  src/sweep_page.cc
 )
 add_library(testbed::reporting ALIAS testbed_reporting)
 target_include_directories(testbed_reporting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -21,6 +21,7 @@ testbed_scenario_test(core scenario_core_test testbed::scenario_core)
 testbed_scenario_test(core result_files_test testbed::scenario_core testbed::reporting)
 testbed_scenario_test(core stated_calibration_test testbed::scenario_core)
 testbed_scenario_test(core statistics_test testbed::scenario_core)
+testbed_scenario_test(core overrides_test testbed::scenario_core)
 
 foreach(name config_test scoring_test runner_test report_page_test seed_file_test)
   testbed_scenario_test(furniture ${name} testbed::furniture)
@@ -68,6 +69,12 @@ add_test(NAME scenarios.cli_baseline
 add_test(NAME scenarios.cli_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_parallel_scratch)
+
+# `testbed sweep` on a tiny scenario: grid order, verdicts, every output file, a point's command reproducing it alone,
+# --jobs 2 and a resumed sweep equal to one process (issue 12 item 1). ~50 s.
+add_test(NAME scenarios.cli_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_scratch)
 
 # scripts/cluster/ end to end: Kubernetes' Indexed Job commands (JOB_COMPLETION_INDEX) and a private single-node Slurm
 # cluster (slurm_submit.sh: job array + afterany merge job) give the local run's summary. Skipped (77) unless root

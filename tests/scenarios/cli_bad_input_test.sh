@@ -280,6 +280,41 @@ expect_bad_input keypoint_dataset_layout "$scratch/kd_layout.yaml" "layout" run 
 sed "s#\.\./\.\./#$repo/#g" "$kd" | sed 's#furniture_keypoints.json#no_such_card.json#' >"$scratch/kd_model.yaml"
 expect_bad_input keypoint_dataset_model "$scratch/kd_model.yaml" "evaluate.model" run "$scratch/kd_model.yaml"
 
+# --set (a field of the file set from the command line; its schema judges it): an unknown key, a refused value, a
+# malformed path, and --set on a suite (which has no such option: a scenario's field belongs to one file).
+expect_bad_input set_unknown_key "$valid" "control.params.no_such_gain" run "$valid" --set control.params.no_such_gain=1
+expect_bad_input set_refused_value "$valid" "duration_s" run "$valid" --set duration_s=-1
+expect_bad_input set_malformed_path "$valid" "--set" run "$valid" --set "control..params=1"
+expect_bad_input set_through_value "$valid" "duration_s.x" run "$valid" --set duration_s.x=1
+mkdir -p "$scratch/suite_dir" && cp "$valid" "$scratch/suite_dir/"
+expect_bad_input set_on_suite "" "--set" suite "$scratch/suite_dir" --set duration_s=2
+# Sweeps: an unknown field, a value the scenario refuses, an empty grid, an empty value list, both grid and points,
+# an objective that is no metric of the system, ci_seeds beyond seeds, a missing scenario.
+sweep_file() {  # NAME BODY...: a sweep of the valid scenario
+  local f="$scratch/sweep_$1.yaml"
+  shift
+  printf 'kind: sweep\nname: test/bad_sweep\nscenario: %s\n%s\n' "$valid" "$*" >"$f"
+  echo "$f"
+}
+f=$(sweep_file unknown_field 'grid: {control.params.no_such_gain: [1, 2]}')
+expect_bad_input sweep_unknown_field "$f" "grid.control.params.no_such_gain" sweep "$f"
+f=$(sweep_file refused_value 'grid: {duration_s: [1, -2]}')
+expect_bad_input sweep_refused_value "$f" "grid.duration_s" sweep "$f"
+f=$(sweep_file empty_grid 'grid: {}')
+expect_bad_input sweep_empty_grid "$f" "grid" sweep "$f"
+f=$(sweep_file empty_values 'grid: {duration_s: []}')
+expect_bad_input sweep_empty_values "$f" "grid.duration_s" sweep "$f"
+f=$(sweep_file grid_and_points $'grid: {duration_s: [1]}\npoints: [{duration_s: 2}]')
+expect_bad_input sweep_grid_and_points "$f" "grid" sweep "$f"
+f=$(sweep_file points_differ $'points: [{duration_s: 1}, {seeds: 2}]')
+expect_bad_input sweep_points_differ "$f" "points[1]" sweep "$f"
+f=$(sweep_file objective $'grid: {duration_s: [1]}\nobjectives: [{metric: no_such_metric, better: lower}]')
+expect_bad_input sweep_objective_metric "$f" "objectives[0].metric" sweep "$f"
+f=$(sweep_file ci_seeds $'seeds: 2\nci_seeds: 3\ngrid: {duration_s: [1]}')
+expect_bad_input sweep_ci_seeds "$f" "ci_seeds" sweep "$f"
+printf 'kind: sweep\nname: test/bad_sweep\nscenario: no_such.yaml\ngrid: {duration_s: [1]}\n' >"$scratch/sweep_missing.yaml"
+expect_bad_input sweep_missing_scenario "$scratch/sweep_missing.yaml" "scenario" sweep "$scratch/sweep_missing.yaml"
+
 if [[ $failures -gt 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

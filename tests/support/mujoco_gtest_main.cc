@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "common/allocator_policy.h"
 #include "mujoco_warnings.h"
 
 namespace test_support {
@@ -32,6 +33,7 @@ void ScopedMujocoWarnings::clear() { collected->clear(); }
 }  // namespace test_support
 
 int main(int argc, char** argv) {
+  testbed::KeepFreedMemoryForReuse();  // as the testbed binary does (common/allocator_policy.h)
   ::testing::InitGoogleTest(&argc, argv);
   test_support::FailTestsOnMujocoWarnings();
   return RUN_ALL_TESTS();

@@ -30,6 +30,7 @@ std::string ReadWhole(const fs::path& file) {
 // The first field in which two manifests of the same run differ ("" when none); `done` is not compared.
 std::string FirstDifference(const ShardManifest& a, const ShardManifest& b, bool compare_shard) {
   if (a.file_hash != b.file_hash) return "file_hash";
+  if (a.overrides != b.overrides) return "overrides";
   if (a.scenario_name != b.scenario_name) return "scenario";
   if (a.kind != b.kind) return "kind";
   if (a.seeds != b.seeds) return "seeds";
@@ -51,7 +52,8 @@ std::string FieldText(const ShardManifest& m, const std::string& field) {
 }  // namespace
 
 json ManifestToJson(const ShardManifest& m) {
-  return {{"scenario_file", m.scenario_file}, {"file_hash", m.file_hash}, {"scenario", m.scenario_name},
+  return {{"scenario_file", m.scenario_file}, {"file_hash", m.file_hash}, {"overrides", m.overrides},
+          {"scenario", m.scenario_name},
           {"kind", m.kind},   {"seeds", m.seeds},  {"shard", m.shard},
           {"shards", m.shards}, {"slice", m.slice}, {"ci", m.ci},
           {"save_frames_every", m.save_frames_every}, {"gl", m.gl}, {"revision", m.revision},
@@ -78,6 +80,12 @@ ShardManifest ManifestFromJson(const json& j, const std::string& file) {
   ShardManifest m;
   m.scenario_file = field("scenario_file", json::value_t::string).get<std::string>();
   m.file_hash = field("file_hash", json::value_t::string).get<std::string>();
+  if (j.contains("overrides")) {  // absent in shards written before --set existed: none
+    for (const json& x : field("overrides", json::value_t::array)) {
+      if (!x.is_string()) throw ScenarioError(file, "overrides", "holds a non-string: " + x.dump());
+      m.overrides.push_back(x.get<std::string>());
+    }
+  }
   m.scenario_name = field("scenario", json::value_t::string).get<std::string>();
   m.kind = field("kind", json::value_t::string).get<std::string>();
   m.seeds = ints("seeds");
@@ -143,11 +151,12 @@ std::pair<int, int> ParseShardSpec(const std::string& file, const std::string& s
 }
 
 ShardManifest MakeManifest(const Scenario& scenario, const std::vector<int>& seeds, int shard, int shards, bool ci,
-                           int save_frames_every, const std::string& gl) {
+                           int save_frames_every, const std::string& gl, const std::vector<std::string>& overrides) {
   const ScenarioInfo& info = scenario.info();
   ShardManifest m;
   m.scenario_file = info.file;
   m.file_hash = FileContentHash(info.file);
+  m.overrides = overrides;
   m.scenario_name = info.name;
   m.kind = info.kind;
   m.seeds = seeds;

@@ -27,6 +27,15 @@ std::string FormatSignificant(double v, int digits) {
   return std::string(buf, r.ptr);
 }
 
+std::string ShellQuote(const std::string& a) {
+  const bool plain = !a.empty() && a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                       "0123456789_./=:,+-") == std::string::npos;
+  if (plain) return a;
+  std::string q = "'";
+  for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
 std::string EscapeXml(const std::string& s) {
   std::string out;
   out.reserve(s.size() + s.size() / 8);

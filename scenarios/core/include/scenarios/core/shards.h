@@ -18,6 +18,7 @@ namespace scenarios {
 struct ShardManifest {
   std::string scenario_file;  // as given on the command line (summary.json's scenario_file)
   std::string file_hash;      // "fnv1a64:<16 hex>" of the file's bytes
+  std::vector<std::string> overrides;  // "path=value" (--set, a sweep's point), set in the file before it is loaded
   std::string scenario_name, kind;
   std::vector<int> seeds;     // every seed of the run, in order
   int shard = 0, shards = 1;  // K of N
@@ -43,7 +44,8 @@ std::pair<int, int> ParseShardSpec(const std::string& file, const std::string& s
 
 // The manifest of shard K/N of a scenario with these seeds and options (done = false).
 ShardManifest MakeManifest(const Scenario& scenario, const std::vector<int>& seeds, int shard, int shards, bool ci,
-                           int save_frames_every, const std::string& gl);
+                           int save_frames_every, const std::string& gl,
+                           const std::vector<std::string>& overrides = {});
 
 // Runs the slice into `dir` (not staged: a shard's folder is its own staging, and done says whether it is complete).
 // If `dir` already holds a manifest it must equal `wanted` but for `done` (else ScenarioError naming

@@ -15,6 +15,10 @@ std::string FormatSignificant(double v, int digits);
 // characters and invalid UTF-8 that XML 1.0 cannot carry by '?'.
 std::string EscapeXml(const std::string& text);
 
+// An argument as a POSIX shell takes it back: itself when it is only [A-Za-z0-9_./=:,+-], else single-quoted. For
+// the commands the testbed records (summary.json's command, a sweep point's rerun command).
+std::string ShellQuote(const std::string& arg);
+
 // Writes `path + ".tmp"` and renames it into place, so a failure never leaves a half-written file under
 // `path`. Throws std::runtime_error naming the path when it cannot be written.
 void WriteFileAtomically(const std::string& path, const std::string& content);

@@ -13,6 +13,7 @@
 
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
+#include "scenarios/core/scenario_overrides.h"
 
 namespace scenarios::yaml_detail {
 
@@ -24,7 +25,8 @@ inline bool IsRegularFile(const std::filesystem::path& p) {
 }
 
 // The file's top-level node; a missing, unparsable or empty file is a ScenarioError naming the file (and the
-// line, for a syntax error).
+// line, for a syntax error). Overrides in scope for the file (--set, a sweep's point) are applied to it here, before
+// any loader reads it (scenarios/core/scenario_overrides.h).
 inline YAML::Node LoadScenarioFile(const std::string& path) {
   if (!IsRegularFile(path)) throw ScenarioError(path, "file", "does not exist or is not a file");
   YAML::Node root;
@@ -34,6 +36,7 @@ inline YAML::Node LoadScenarioFile(const std::string& path) {
     throw ScenarioError(path, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
   }
   if (!root.IsDefined() || root.IsNull()) throw ScenarioError(path, "(top level)", "file is empty");
+  ApplyScopedOverrides(path, root);
   return root;
 }
 
