@@ -18,8 +18,8 @@ while [ $# -gt 0 ]; do
     *) harnesses+=("$1"); shift ;;
   esac
 done
-all=(furniture_loader wheelchair_loader dataset_loader mobile_manipulator_loader registry_dispatch run_record
-     baseline_summary scene_compose)
+all=(furniture_loader wheelchair_loader dataset_loader mobile_manipulator_loader keypoint_dataset_loader sweep_loader
+     registry_dispatch run_record baseline_summary scene_compose)
 [ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
 
 if ! command -v clang++-16 >/dev/null || ! ls /usr/lib/llvm-16/lib/clang/16/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1; then
@@ -51,6 +51,8 @@ seed_dirs() {
     wheelchair_loader) echo scenarios/wheelchair ;;
     dataset_loader) echo scenarios/dataset_cell ;;
     mobile_manipulator_loader) echo scenarios/mobile_manipulator ;;
+    keypoint_dataset_loader) echo scenarios/keypoint_dataset ;;
+    sweep_loader) echo scenarios/furniture/sweeps ;;
     registry_dispatch) echo scenarios/furniture scenarios/wheelchair scenarios/dataset_cell scenarios/mobile_manipulator ;;
     scene_compose) echo scenes/living_room.xml scenes/dataset_cell.xml ;;
   esac

@@ -31,6 +31,7 @@ add_library(testbed_scenario_core STATIC
   src/shards.cc
   src/scenario_overrides.cc
   src/sweep.cc
+  src/camera_faults.cc
   ${revision_cc}
 )
 add_dependencies(testbed_scenario_core testbed_build_revision)

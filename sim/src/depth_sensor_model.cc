@@ -1,5 +1,6 @@
 #include "sim/depth_sensor_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -103,6 +104,22 @@ cv::Mat ApplyDepthNoise(const cv::Mat& depth_exact, const DepthNoiseConfig& conf
   cv::RNG rng(seed);
   return config.kind == DepthNoiseKind::kTimeOfFlight ? TimeOfFlight(depth_exact, config.tof, rng)
                                                        : ActiveStereo(depth_exact, config.stereo, focal_px, rng);
+}
+
+double ApplyDepthHoles(cv::Mat* depth, double fraction, int blob_px, uint64_t seed) {
+  CV_Assert(depth->type() == CV_32FC1);
+  if (fraction <= 0.0 || depth->empty()) return 0.0;
+  const double r = std::max(0.5, blob_px / 2.0);
+  const double blob_area = CV_PI * r * r;
+  const int blobs = std::max(1, static_cast<int>(std::lround(fraction * depth->total() / blob_area)));
+  const int valid_before = cv::countNonZero(*depth > 0.0f);
+  cv::RNG rng(seed);
+  for (int i = 0; i < blobs; ++i) {
+    const cv::Point c(rng.uniform(0, depth->cols), rng.uniform(0, depth->rows));
+    cv::circle(*depth, c, static_cast<int>(std::lround(r)), cv::Scalar(0.0), cv::FILLED, cv::LINE_8);
+  }
+  if (valid_before == 0) return 0.0;
+  return static_cast<double>(valid_before - cv::countNonZero(*depth > 0.0f)) / valid_before;
 }
 
 }  // namespace sim

@@ -19,6 +19,7 @@ testbed_fuzz_loader(furniture config.cc scoring.cc)
 testbed_fuzz_loader(wheelchair config.cc scoring.cc linear_sum_assignment.cc)
 testbed_fuzz_loader(dataset_cell config.cc scoring.cc)
 testbed_fuzz_loader(mobile_manipulator config.cc scoring.cc behaviour_config.cc hand_eye_task.cc)
+testbed_fuzz_loader(keypoint_dataset config.cc scoring.cc)
 
 # testbed_fuzz_target(NAME LIBRARIES...): build-fuzz/fuzz/fuzz_<NAME> from <NAME>_fuzz.cc.
 function(testbed_fuzz_target name)
@@ -40,6 +41,9 @@ testbed_fuzz_target(dataset_loader fuzz_loader_dataset_cell)
 testbed_fuzz_target(mobile_manipulator_loader fuzz_loader_mobile_manipulator)
 testbed_fuzz_target(registry_dispatch fuzz_loader_furniture fuzz_loader_wheelchair fuzz_loader_dataset_cell
                     fuzz_loader_mobile_manipulator)
+testbed_fuzz_target(keypoint_dataset_loader fuzz_loader_keypoint_dataset)
+# Sweep files, and their points' overrides applied to a furniture scenario as `testbed sweep` does.
+testbed_fuzz_target(sweep_loader testbed::scenario_core fuzz_loader_furniture)
 testbed_fuzz_target(run_record testbed::scenario_core)
 testbed_fuzz_target(baseline_summary testbed::scenario_core)
 testbed_fuzz_target(scene_compose testbed::sim)

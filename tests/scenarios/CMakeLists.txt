@@ -22,6 +22,7 @@ testbed_scenario_test(core result_files_test testbed::scenario_core testbed::rep
 testbed_scenario_test(core stated_calibration_test testbed::scenario_core)
 testbed_scenario_test(core statistics_test testbed::scenario_core)
 testbed_scenario_test(core overrides_test testbed::scenario_core)
+testbed_scenario_test(core camera_faults_test testbed::scenario_core)
 
 foreach(name config_test scoring_test runner_test report_page_test seed_file_test)
   testbed_scenario_test(furniture ${name} testbed::furniture)
@@ -69,6 +70,12 @@ add_test(NAME scenarios.cli_baseline
 add_test(NAME scenarios.cli_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_parallel_scratch)
+
+# Every camera fault at a high level in each system that has them: every run ends with a verdict, the fault_* metrics
+# show what was injected (issue 13 item 3). ~40 s.
+add_test(NAME scenarios.cli_faults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_faults_scratch)
 
 # `testbed sweep` on a tiny scenario: grid order, verdicts, every output file, a point's command reproducing it alone,
 # --jobs 2 and a resumed sweep equal to one process (issue 12 item 1). ~50 s.

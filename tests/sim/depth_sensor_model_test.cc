@@ -259,5 +259,25 @@ TEST(DepthNoise, SameSeedSameImageOtherSeedOtherImage) {
   }
 }
 
+// faults.depth_holes: round blobs cleared over about the asked share, the same for the same seed, nothing else touched.
+TEST(DepthHoles, ClearAboutTheFractionDeterministically) {
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(2.0));
+  depth(cv::Rect(0, 0, 64, 48)).setTo(0.0f);  // an existing hole: not counted as cleared by the fault
+  cv::Mat a = depth.clone(), b = depth.clone(), c = depth.clone();
+  const double fa = ApplyDepthHoles(&a, 0.05, 12, 77);
+  const double fb = ApplyDepthHoles(&b, 0.05, 12, 77);
+  ApplyDepthHoles(&c, 0.05, 12, 78);
+  EXPECT_GT(fa, 0.035);  // overlapping blobs cover a little less than asked
+  EXPECT_LT(fa, 0.06);
+  EXPECT_EQ(fa, fb);
+  EXPECT_EQ(cv::countNonZero(a != b), 0);
+  EXPECT_GT(cv::countNonZero(a != c), 0);
+  // Only zeros were written: every pixel is its old value or 0.
+  EXPECT_EQ(cv::countNonZero((a != depth) & (a != 0.0f)), 0);
+  cv::Mat untouched = depth.clone();
+  EXPECT_EQ(ApplyDepthHoles(&untouched, 0.0, 12, 77), 0.0);
+  EXPECT_EQ(cv::countNonZero(untouched != depth), 0);
+}
+
 }  // namespace
 }  // namespace sim

@@ -151,8 +151,8 @@ DetectorKind ParseDetectorKind(const std::string& name) {
 FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
   FurnitureScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "furniture",
-                                 {"duration_s", "seeds", "ci_seeds", "camera", "calibration", "detector", "perception",
-                                  "control", "scoring", "static_objects", "robots"});
+                                 {"duration_s", "seeds", "ci_seeds", "camera", "calibration", "faults", "detector",
+                                  "perception", "control", "scoring", "static_objects", "robots"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
   c.duration_s = f.Positive("duration_s", c.duration_s);
@@ -160,6 +160,7 @@ FurnitureScenarioConfig LoadFurnitureScenario(const std::string& path) {
 
   if (f.Has("camera")) ReadCamera(Fields(path, "camera", f.Node("camera"), {"name", "width", "height", "rate_hz", "latency_s", "depth_noise", "multisamples"}), &c.camera);
   c.calibration_error = ReadCalibrationError(f, "calibration");
+  c.faults = ReadCameraFaults(f);
   if (f.Has("detector")) ReadDetector(Fields(path, "detector", f.Node("detector"),
                         {"kind", "model", "centre_threshold", "keypoint_threshold", "snap_radius_cells", "pixel_noise_px", "keypoint_miss_rate", "far_range_start_m", "keypoint_miss_rate_per_m",
                          "far_pixel_noise_per_m", "instance_miss_rate", "class_confusion_rate",

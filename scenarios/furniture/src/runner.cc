@@ -245,13 +245,18 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
     std::vector<std::pair<bool, common::PlanarPose>> per_robot;
   };
   std::deque<Delivery> in_flight;
+  CameraFaultSchedule faults(c.faults, seed, c.duration_s);
   sim::RenderedImages images;
   sim::FrameHash frames_hash;
   int frame = 0;
   run.completed = true;
   for (int step = 0; step <= total_steps; ++step) {
     const double t = s.world.time();
-    if (step % steps_per_frame == 0) {
+    const bool camera_frame = step % steps_per_frame == 0;
+    const CameraFaultSchedule::Frame fault = camera_frame ? faults.Next(frame, t, c.camera.latency_s) : CameraFaultSchedule::Frame{};
+    if (camera_frame && fault.dropped) {
+      ++frame;  // lost before perception: nothing is rendered, detected or tracked; control keeps its last estimate
+    } else if (camera_frame) {
       if (s.learned) {
         // The learned detector reads the camera's colour image; depth and ids come from a single-sampled pass (the
         // depth camera's image, and the ground truth of what could be seen, for scoring).
@@ -286,14 +291,19 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
       }
       sim::DetectorGroundTruth truth;
       std::vector<perception::KeypointDetection> detections;
-      if (s.learned) {
-        detections = s.learned->Detect(images.rgb, &timer);
-        // What could be seen, by the simulated detector's rule: scoring only.
+      // What could be seen, by the simulated detector's rule (scoring only), where that detector did not run.
+      const auto label_visibility = [&] {
         for (const auto& obj : s.detectable) {
           int visible = 0;
           for (const auto& l : sim::LabelKeypoints(s.world, images, truth_calibration, obj, s.visibility)) visible += l.visible;
           truth.visible_keypoints[obj.instance] = visible;
         }
+      };
+      if (fault.detector_out) {
+        label_visibility();  // an outage: the detector sees nothing this frame
+      } else if (s.learned) {
+        detections = s.learned->Detect(images.rgb, &timer);
+        label_visibility();
       } else {
         perception::StageTimer::ScopedStage st(&timer, "detection_simulated");
         detections = s.detector->Detect(s.world, images, truth_calibration, StreamSeed(seed, frame, 2), &truth);
@@ -304,6 +314,10 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
       {
         perception::StageTimer::ScopedStage st(&timer, "depth_noise_simulated");
         rgbd.depth = sim::ApplyDepthNoise(images.depth, c.camera.depth_noise, focal, StreamSeed(seed, frame, 3));
+        if (fault.depth_hole_seed) {
+          faults.AddHoleFraction(sim::ApplyDepthHoles(&rgbd.depth, c.faults.depth_hole_fraction,
+                                                      c.faults.depth_hole_blob_px, fault.depth_hole_seed));
+        }
       }
       const auto estimates = s.estimator->Estimate(rgbd, calibration, detections, &timer);
       std::vector<perception::PoseMeasurement> measurements;
@@ -328,7 +342,7 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
         }
         s.binding->Update(tracks, t);
       }
-      Delivery delivery{t + c.camera.latency_s, {}};
+      Delivery delivery{fault.delivery_s, {}};
       for (size_t i = 0; i < s.robots.size(); ++i) {
         const auto& r = s.robots[i];
         const perception::Track* bound = s.binding->TrackOf(i, tracks);
@@ -391,6 +405,7 @@ FurnitureRun FurnitureRunner::RunSeed(int seed, const FurnitureFrameHook& hook) 
     }
   }
   run.frames_hash = frames_hash.Hex();
+  faults.AddMetrics(&run.metrics);
   run.sim_duration_s = s.world.time();
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (const auto& [stage, st] : timer.Stats()) {

@@ -1,4 +1,5 @@
 #include "scenarios/furniture/scoring.h"
+#include "scenarios/core/camera_faults.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,8 @@
 namespace scenarios {
 
 const MetricCatalogue& FurnitureMetrics() {
-  static const MetricCatalogue k = {
+  static const MetricCatalogue k = [] {
+    MetricCatalogue m = {
       {"ate_mean_x_m", "m", Pooling::kMean, "mean |x_est - x_gt| over tracked frames"},
       {"ate_mean_y_m", "m", Pooling::kMean, "mean |y_est - y_gt|"},
       {"ate_mean_yaw_deg", "deg", Pooling::kMean, "mean |yaw_est - yaw_gt|"},
@@ -29,7 +31,10 @@ const MetricCatalogue& FurnitureMetrics() {
       {"steady_state_translation_far_m", "m", Pooling::kMean, "steady_state_translation_m of far-goal runs"},
       {"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second", true},
       {"timing_*_ms", "ms", Pooling::kMean, "mean wall time of a pipeline stage per call", true},
-  };
+    };
+    for (MetricSpec& spec : CameraFaultMetricSpecs()) m.Add(spec);  // scenarios with `faults:` only
+    return m;
+  }();
   return k;
 }
 

@@ -72,12 +72,13 @@ void ReadDetectorClass(Fields f, sim::BoxDetectorClassConfig* k) {
 WheelchairScenarioConfig LoadWheelchairScenario(const std::string& path) {
   WheelchairScenarioConfig c;
   yaml_detail::ScenarioFile file(path, "wheelchair",
-                                 {"robot", "seeds", "ci_seeds", "duration_s", "camera", "calibration", "objects",
+                                 {"robot", "seeds", "ci_seeds", "duration_s", "camera", "calibration", "faults", "objects",
                                   "detector", "box_depth", "tracker", "map", "odometry", "encoders", "start", "drive",
                                   "approach", "scoring"});
   Fields& f = file.fields();
   static_cast<yaml_detail::ScenarioHead&>(c) = file.head();
   c.calibration_error = ReadCalibrationError(f, "calibration");
+  c.faults = ReadCameraFaults(f);
 
   if (f.Has("robot")) {
     Fields r(path, "robot", f.Node("robot"), {"model", "camera", "camera_site", "base_site"});

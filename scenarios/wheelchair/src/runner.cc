@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -304,6 +305,15 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   const double t0 = world.time();
   auto now = [&] { return world.time() - t0; };
   std::string end_reason = "duration";
+  CameraFaultSchedule faults(c.faults, seed, c.duration_s);
+  // Map observations in flight: a frame's placements reach the map when its (jittered) processing ends.
+  std::deque<std::pair<double, perception::SemanticObservation>> to_map;
+  const auto flush_to_map = [&] {
+    while (!to_map.empty() && to_map.front().first <= now() + 1e-9) {
+      map.Add(to_map.front().second);
+      to_map.pop_front();
+    }
+  };
 
   try {
     for (int step = 0; step <= total_steps; ++step) {
@@ -318,7 +328,10 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
         odom_now = t265.Update(truth);
       }
 
-      if (camera_tick) {
+      const CameraFaultSchedule::Frame fault = camera_tick ? faults.Next(frame, now(), 0.0) : CameraFaultSchedule::Frame{};
+      if (camera_tick && fault.dropped) {
+        ++frame;  // lost before perception: nothing rendered, detected, tracked or mapped; control goes on
+      } else if (camera_tick) {
         if (hook) {
           // A frame hook may read the colour image (saved frames): render it, then the segmentation.
           {
@@ -345,11 +358,16 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
         {
           perception::StageTimer::ScopedStage st(&timer, "detector_simulated");
           detections = detector.Detect(img.segmentation, img.depth, world, cal, static_cast<uint64_t>(frame), &gt);
+          if (fault.detector_out) detections.clear();  // an outage: the detector sees nothing (gt is still scored)
         }
         cv::Mat depth;
         {
           perception::StageTimer::ScopedStage st(&timer, "depth_noise_simulated");
           depth = sim::ApplyDepthNoise(img.depth, c.depth_noise, cal.intrinsics.fx, StreamSeed(seed, frame, 4));
+          if (fault.depth_hole_seed) {
+            faults.AddHoleFraction(sim::ApplyDepthHoles(&depth, c.faults.depth_hole_fraction, c.faults.depth_hole_blob_px,
+                                                        fault.depth_hole_seed));
+          }
         }
         std::vector<perception::BoxDepth> median(detections.size()), centre(detections.size());
         {
@@ -367,9 +385,10 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
           for (const auto& placed : perception::PlaceTrackedBoxes(depth, detections, median, tracks, stated_intrinsics,
                                                                   IsometryOf(odom_now), X_base_camera, now(),
                                                                   placement_cfg)) {
-            map.Add(placed.observation);
+            to_map.emplace_back(fault.delivery_s, placed.observation);
             placed_this_frame.insert(placed.detection_index);
           }
+          flush_to_map();  // without latency jitter, all of them now, as the frame is processed
         }
 
         // Ground truth of the frame, for scoring.
@@ -404,9 +423,11 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
         if (hook) hook({now(), &img, &detections, &tracks});
         ++frame;
 
+
         // Approach: pick the door (once), keep following it in the map.
         if (approach_mode) target.Update(Landmarks(map.Entries(now())), odom_now);
       }
+      if (!to_map.empty()) flush_to_map();  // jittered frames: placements that arrive between camera frames
 
       if (control_tick) {
         perception::StageTimer::ScopedStage st(&timer, "control");
@@ -464,6 +485,7 @@ WheelchairSeedResult WheelchairRunner::RunSeed(int seed, const WheelchairFrameHo
   res.record.sim_duration_s = now();
   res.record.frames_hash = frames_hash.Hex();
   auto& mt = res.record.metrics;
+  faults.AddMetrics(&mt);
   const double t_end = now();
   const PlanarPose true_end = true_base();
   const DriftStats t265_drift = OdometryDrift(true_start, true_end, odom_now, distance);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "scenarios/core/camera_faults.h"
 #include "scenarios/wheelchair/linear_sum_assignment.h"
 
 namespace scenarios {
@@ -83,6 +84,7 @@ const MetricCatalogue& WheelchairMetrics() {
     c.Add({"distance_m_mean", "m", Pooling::kMean, "distance driven"});
     c.Add({"frames", "count", Pooling::kSum, "camera frames"});
     c.Add({"real_time_factor", "1", Pooling::kMean, "simulated seconds per wall-clock second", true});
+    for (MetricSpec& spec : CameraFaultMetricSpecs()) c.Add(spec);  // scenarios with `faults:` only
     return c;
   }();
   return k;

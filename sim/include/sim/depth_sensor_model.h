@@ -52,4 +52,9 @@ struct DepthNoiseConfig {
 cv::Mat ApplyDepthNoise(const cv::Mat& depth_exact, const DepthNoiseConfig& config, double focal_px,
                         uint64_t seed);
 
+// A depth fault (scenarios' `faults.depth_holes`): clears round blobs `blob_px` across at uniformly drawn centres,
+// as many as cover `fraction` of the image before they overlap (IR-absorbing or specular patches, dust on the
+// lens). Returns the share of the image's valid pixels it cleared. Deterministic for a given seed.
+double ApplyDepthHoles(cv::Mat* depth, double fraction, int blob_px, uint64_t seed);
+
 }  // namespace sim

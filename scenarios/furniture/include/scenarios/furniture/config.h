@@ -14,6 +14,7 @@
 #include "perception/constant_velocity_tracker.h"
 #include "perception/keypoint_pose_estimator.h"
 #include "perception/learned_keypoint_detector.h"
+#include "scenarios/core/camera_faults.h"
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
@@ -95,6 +96,7 @@ struct FurnitureScenarioConfig : yaml_detail::ScenarioHead {
   int ci_seeds = 1;
   CameraConfig camera;
   CalibrationErrorConfig calibration_error;  // what perception is told about the camera (scenarios/core/stated_calibration.h)
+  CameraFaultConfig faults;                  // dropped frames, latency jitter, depth holes, detector outages
   DetectorKind detector_kind = DetectorKind::kSimulated;
   sim::SimulatedKeypointDetectorConfig detector;  // kSimulated
   LearnedDetectorConfig learned_detector;         // kLearned

@@ -14,6 +14,7 @@
 #include "perception/box_depth.h"
 #include "perception/semantic_map.h"
 #include "perception/sort_tracker.h"
+#include "scenarios/core/camera_faults.h"
 #include "scenarios/core/criteria.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/stated_calibration.h"
@@ -56,6 +57,7 @@ struct WheelchairScenarioConfig : yaml_detail::ScenarioHead {
   double control_rate_hz = 20.0;
   sim::DepthNoiseConfig depth_noise;
   CalibrationErrorConfig calibration_error;  // what perception is told about the camera (scenarios/core/stated_calibration.h)
+  CameraFaultConfig faults;                  // dropped frames, latency jitter, depth holes, detector outages
 
   std::map<std::string, std::string> objects = {{"door_", "door"}, {"handle_", "handle"}};  // geom prefix -> class
   sim::SimulatedBoxDetectorConfig detector;
