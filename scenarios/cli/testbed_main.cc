@@ -137,6 +137,28 @@ std::string ShardFromEnv(const std::string& file, int count) {
   return std::to_string(k) + "/" + std::to_string(count);
 }
 
+// The error tiers of every command: bad input (ScenarioError, SceneError; a --jobs worker's bad input) exits 2 with
+// its one line, a worker that failed otherwise or any other exception (a broken invariant, GL, disk) exits 3. Finished
+// seeds stay in DIR.partial.
+template <typename Body>
+int WithErrorTiers(Body body) {
+  try {
+    return body();
+  } catch (const sim::SceneError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const ScenarioError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const WorkerFailure& e) {
+    std::cerr << "testbed: " << e.what() << "\n";
+    return e.bad_input() ? 2 : 3;
+  } catch (const std::exception& e) {
+    std::cerr << "testbed: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
+
 }  // namespace
 
 static int Main(int argc, char** argv) {
@@ -221,7 +243,7 @@ static int Main(int argc, char** argv) {
 
   const std::string command = CommandLine(argc, argv);
   if (sweep->parsed()) {
-    try {
+    return WithErrorTiers([&] {
       SweepCommandOptions o;
       o.file = sweep_file;
       o.out_dir = out_dir;
@@ -231,22 +253,10 @@ static int Main(int argc, char** argv) {
       o.ci = ci;
       o.jobs = jobs;
       return RunSweepCommand(registry, o);
-    } catch (const sim::SceneError& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    } catch (const WorkerFailure& e) {
-      std::cerr << "testbed: " << e.what() << "\n";
-      return e.bad_input() ? 2 : 3;
-    } catch (const std::exception& e) {
-      std::cerr << "testbed: internal error: " << e.what() << "\n";
-      return 3;
-    }
+    });
   }
   if (merge->parsed()) {
-    try {
+    return WithErrorTiers([&] {
       // The shards say which file and seeds they are of; their seeds are loaded, not run (Prepare still runs: a
       // report may draw the compiled scene).
       const std::vector<fs::path> dirs(merge_dirs.begin(), merge_dirs.end());
@@ -286,16 +296,7 @@ static int Main(int argc, char** argv) {
       PrintTable({r});
       PrintBaseline(r);
       return Good(r) ? 0 : 1;
-    } catch (const sim::SceneError& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    } catch (const ScenarioError& e) {
-      std::cerr << e.what() << "\n";
-      return 2;
-    } catch (const std::exception& e) {
-      std::cerr << "testbed: internal error: " << e.what() << "\n";
-      return 3;
-    }
+    });
   }
 
   std::vector<std::string> files;
@@ -321,7 +322,7 @@ static int Main(int argc, char** argv) {
     }
   }
   const bool single = run->parsed() || dataset->parsed();
-  try {
+  return WithErrorTiers([&] {
     // Every file is loaded, its seeds chosen and its scene prepared before anything runs: a typo in the last
     // file costs seconds, not the whole suite, and bad input never leaves an output folder behind.
     std::vector<std::unique_ptr<Scenario>> scenarios;
@@ -403,20 +404,7 @@ static int Main(int argc, char** argv) {
     for (const auto& r : results) PrintBaseline(r);
     const bool all = std::all_of(results.begin(), results.end(), [](const auto& s) { return Good(s); });
     return all ? 0 : 1;
-  } catch (const sim::SceneError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const ScenarioError& e) {
-    std::cerr << e.what() << "\n";
-    return 2;
-  } catch (const WorkerFailure& e) {
-    std::cerr << "testbed: " << e.what() << "\n";
-    return e.bad_input() ? 2 : 3;
-  } catch (const std::exception& e) {
-    // Not the user's input: a broken invariant or the system (GL, disk). Finished seeds stay in DIR.partial.
-    std::cerr << "testbed: internal error: " << e.what() << "\n";
-    return 3;
-  }
+  });
 }
 
 // The last tier: whatever escaped Main (a schema mistake in the code, such as a system registered twice or a key read

@@ -232,7 +232,9 @@ ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const
   PooledVerdict verdict = PoolAndJudge(scenario, all);
   summary.metrics = std::move(verdict.metrics);
   for (const auto& [name, value] : summary.metrics) {
+    // A dataset's per-case metrics are "<case>.<metric>": the catalogue knows the metric.
     const MetricSpec* spec = scenario.metrics().Find(name);
+    if (!spec && name.find('.') != std::string::npos) spec = scenario.metrics().Find(name.substr(name.rfind('.') + 1));
     if (spec && spec->wall_clock) summary.wall_clock_metrics.insert(name);
   }
   summary.intervals = std::move(verdict.intervals);

@@ -94,7 +94,8 @@ class FakeScenario : public Scenario {
     double sum = 0;
     for (const SeedResult* s : completed) sum += static_cast<const FakeSeed*>(s)->payload;
     pooled_seeds = completed.size();
-    return {{"payload_sum", sum}};
+    // A per-case metric as the dataset cell names them, "<case>.<metric>": a timing, whatever its prefix.
+    return {{"payload_sum", sum}, {"case_a.step_ms", 3.0}};
   }
   void WriteReport(const ScenarioSummary& summary, const std::vector<const SeedResult*>& seeds,
                    const OutputDir& out) const override {
@@ -291,6 +292,8 @@ TEST(RunScenario, RatesAndMeansGetIntervalsInSummaryJson) {
   // Wall-clock metrics have their own section, so that "metrics" is the same bytes for the same command.
   EXPECT_FALSE(j.at("metrics").contains("step_ms"));
   EXPECT_TRUE(j.at("timings").contains("step_ms"));
+  EXPECT_FALSE(j.at("metrics").contains("case_a.step_ms"));
+  EXPECT_TRUE(j.at("timings").contains("case_a.step_ms"));
   EXPECT_TRUE(j.at("metrics").contains("score_mean"));
   EXPECT_FALSE(j.at("timings").contains("score_mean"));
   for (const char* key : {"kind", "scenario", "scenario_file", "seeds", "metrics", "criteria", "passed", "wall_s",
