@@ -10,7 +10,8 @@ cd "${BUILD_DIR:-build}"
 log=Testing/ctest_times.log
 mkdir -p Testing
 # In parallel, one test per core: the scenario tests render with OSMesa and still gain 1.5x on 2 cores. The
-# longest tests carry a COST (tests/scenarios/RegressionScenarios.cmake) so that they start first.
+# tests keep ctest's order (no costs on a fresh clone); on 2 cores they packed to within 3 % of half their summed time
+# (2026-12-18: 516 s for 1008 s of tests).
 status=0
 ctest --output-on-failure --timeout 1500 -j"$(nproc)" "$@" | tee "$log" || status=$?
 end=$(date +%s)

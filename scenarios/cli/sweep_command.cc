@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "scenarios/core/output_dir.h"
@@ -168,6 +169,14 @@ int RunSweepCommand(const SystemRegistry& registry, const SweepCommandOptions& o
                  Seconds(elapsed), eta.empty() ? "" : ", " + eta);
   }
 
+  // Point folders an interrupted sweep of another grid left beyond this one's points are not this sweep's.
+  if (fs::is_directory(out.staging() / "points")) {
+    std::set<std::string> mine;
+    for (const SweepPoint& p : sweep.points) mine.insert(fs::path(p.Dir()).filename().string());
+    for (const auto& e : fs::directory_iterator(out.staging() / "points")) {
+      if (!mine.count(e.path().filename().string())) fs::remove_all(e.path());
+    }
+  }
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   const json j = SweepToJson(sweep, results, o.ci, o.command, wall_s);
   out.WriteFile("sweep.json", j.dump(1) + "\n");

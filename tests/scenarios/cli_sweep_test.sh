@@ -85,11 +85,13 @@ rc=$?
 # An interrupted sweep: the staging folder with points 0 and 1 finished (as a killed run leaves it).
 mkdir -p "$scratch/res.partial/points"
 cp -r "$scratch/seq/points/000" "$scratch/seq/points/001" "$scratch/res.partial/points/"
+cp -r "$scratch/seq/points/001" "$scratch/res.partial/points/007"  # a point of another, larger grid: not kept
 "$testbed" sweep "$scratch/sweep.yaml" --out "$scratch/res" >"$scratch/res.log" 2>&1
 rc=$?
 [[ $rc -eq 1 ]] || fail "resumed sweep exit $rc, expected 1"
 [[ $(grep -c "kept from an earlier run" "$scratch/res.log") -eq 2 ]] || fail "resumed sweep did not keep points 0 and 1"
 [[ ! -e $scratch/res.partial ]] || fail "res.partial left behind"
+[[ ! -e $scratch/res/points/007 ]] || fail "a point folder of another grid was kept"
 
 $py - "$scratch" <<'PY' || fail "parallel or resumed sweep differs from the sequential one"
 import json, sys
