@@ -32,7 +32,7 @@ add_library(testbed::registered_systems ALIAS testbed_registered_systems)
 target_include_directories(testbed_registered_systems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(testbed_registered_systems PUBLIC testbed::scenario_core ${targets})
 
-add_executable(testbed testbed_main.cc workers.cc sweep_command.cc)
+add_executable(testbed testbed_main.cc workers.cc sweep_command.cc build_info.cc)
 target_link_libraries(testbed PRIVATE testbed::registered_systems testbed::reporting testbed::sim CLI11::CLI11 spdlog::spdlog testbed_warnings)
 # At the top of the build folder: build/testbed.
 set_target_properties(testbed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -19,6 +19,7 @@
 #include "scenarios/reporting/sweep_page.h"
 #include "sim/offscreen_renderer.h"
 #include "sim/scene_composer.h"
+#include "build_info.h"
 #include "workers.h"
 
 namespace scenarios::cli {
@@ -147,11 +148,13 @@ int RunSweepCommand(const SystemRegistry& registry, const SweepCommandOptions& o
         WorkerOptions w{sweep.scenario_file, seeds[i], o.ci, 0, o.gl, o.log_level, Texts(p)};
         SummaryOptions so;
         so.command = commands[i];
+        so.replay = {o.ci, p.overrides, BuildInfo()};
         RunInWorkers(*scenario, w, o.jobs, so, dir);
       } else {
         RunOptions ro;
         ro.seeds = seeds[i];
         ro.command = commands[i];
+        ro.replay = {o.ci, p.overrides, BuildInfo()};
         RunScenario(*scenario, ro, dir);
       }
       summary = ReadJson(dir / "summary.json");

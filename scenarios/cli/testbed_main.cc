@@ -38,6 +38,7 @@
 #include "registered_systems.h"
 #include "scenarios/core/scenario_overrides.h"
 #include "scenarios/core/sweep.h"
+#include "build_info.h"
 #include "sweep_command.h"
 #include "workers.h"
 #include "scenarios/core/baseline.h"
@@ -288,6 +289,7 @@ static int Main(int argc, char** argv) {
       SummaryOptions options;
       options.command = command;
       options.baseline = baseline.get();
+      options.replay = {m.ci, overrides, BuildInfo()};
       OutputDir out(out_dir);
       const ScenarioSummary r = MergeShards(*scenario, dirs, manifests, options, out);
       out.Commit();
@@ -382,12 +384,14 @@ static int Main(int argc, char** argv) {
       options.save_frames_every = save_frames;
       options.command = command;
       options.baseline = baseline.get();
+      options.replay = {ci, overrides, BuildInfo()};
       if (jobs > 1) {
         WorkerOptions w{files[i], seed_lists[i], ci, save_frames, gl_name, log_level, {}};
         for (const FieldOverride& o : overrides) w.overrides.push_back(OverrideText(o));
         SummaryOptions summary_options;
         summary_options.command = command;
         summary_options.baseline = baseline.get();
+        summary_options.replay = options.replay;
         results.push_back(RunInWorkers(*scenarios[i], w, jobs, summary_options, out));
       } else {
         results.push_back(RunScenario(*scenarios[i], options, out));

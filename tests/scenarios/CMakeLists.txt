@@ -77,6 +77,11 @@ add_test(NAME scenarios.cli_faults
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:testbed>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_faults_scratch)
 
+# Replay bundles: written for the failing seeds only; each bundle's replay.sh reproduces its seed (issue 12 item 6).
+add_test(NAME scenarios.cli_replay_bundle
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_replay_bundle_test.sh $<TARGET_FILE:testbed>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_bundle_scratch)
+
 # `testbed sweep` on a tiny scenario: grid order, verdicts, every output file, a point's command reproducing it alone,
 # --jobs 2 and a resumed sweep equal to one process (issue 12 item 1). ~50 s.
 add_test(NAME scenarios.cli_sweep

@@ -11,6 +11,8 @@
 #include "scenarios/core/result_files.h"
 #include "scenarios/core/scenario_error.h"
 #include "scenarios/core/seed_files.h"
+#include "scenarios/core/shards.h"
+#include "scenarios/core/yaml_fields.h"
 #include "scenarios/core/text_format.h"
 
 namespace scenarios {
@@ -51,7 +53,7 @@ struct PooledVerdict {
   bool passed = false;
 };
 
-PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const SeedResult*>& seeds) {
+PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const SeedResult*>& seeds, bool plain = false) {
   std::vector<const SeedResult*> completed;
   std::vector<const RunRecord*> records;
   for (const SeedResult* r : seeds) {
@@ -73,6 +75,8 @@ PooledVerdict PoolAndJudge(const Scenario& scenario, const std::vector<const See
     return ConfidenceInterval{m->low, m->high};
   };
   std::vector<CriterionConfig> criteria = scenario.info().criteria;
+  if (plain)
+    for (CriterionConfig& c : criteria) c.confidence = 0.0;  // one seed's interval says nothing
   criteria.push_back(RunsCompletedCriterion());
   v.criteria = EvaluateCriteria(criteria, v.metrics, intervals);
   v.passed = std::all_of(v.criteria.begin(), v.criteria.end(), [](const Criterion& c) { return c.passed; });
@@ -102,6 +106,72 @@ void CheckFlaky(const Scenario& scenario, const std::vector<const SeedResult*>& 
       summary->flaky = true;
       summary->flaky_criteria.push_back(summary->criteria[i].name);
     }
+  }
+}
+
+// The replay bundles of the seeds whose own numbers fail (see scenario_runner.h).
+void WriteReplayBundles(const Scenario& scenario, const std::vector<const SeedResult*>& all, const ScenarioSummary& summary,
+                        const ReplayContext& replay, const OutputDir& out) {
+  const ScenarioInfo& info = scenario.info();
+  for (const SeedResult* r : all) {
+    std::vector<const Criterion*> missed;
+    const PooledVerdict alone = PoolAndJudge(scenario, {r}, true);
+    for (const Criterion& c : alone.criteria) {
+      if (std::isfinite(c.value) && !c.passed) missed.push_back(&c);
+    }
+    if (r->record.completed && missed.empty()) continue;
+    const int seed = r->record.seed;
+    const std::string dir = "failures/seed_" + std::to_string(seed) + "/";
+    std::string command = "testbed run " + ShellQuote(info.file);
+    for (const FieldOverride& o : replay.overrides) command += " --set " + ShellQuote(OverrideText(o));
+    if (replay.ci) command += " --ci";
+    command += " --seed " + std::to_string(seed);
+    nlohmann::json crit = nlohmann::json::array();
+    for (const Criterion* c : missed) {
+      crit.push_back({{"name", c->name}, {"metric", c->metric}, {"op", c->op}, {"threshold", c->threshold},
+                      {"value", c->value}, {"reference", c->reference}});
+    }
+    std::vector<std::string> overrides;
+    for (const FieldOverride& o : replay.overrides) overrides.push_back(OverrideText(o));
+    std::string file_hash;
+    try {
+      file_hash = FileContentHash(info.file);
+    } catch (const ScenarioError&) {
+      file_hash = "unreadable";
+    }
+    const nlohmann::json bundle = {
+        {"seed", seed},
+        {"completed", r->record.completed},
+        {"failure_reason", r->record.failure_reason},
+        {"missed_criteria", crit},
+        {"command", command},
+        {"scenario", info.name},
+        {"scenario_file", info.file},
+        {"file_hash", file_hash},
+        {"overrides", overrides},
+        {"ci", replay.ci},
+        {"revision", summary.revision},
+        {"build", replay.build},
+        {"frames_hash", r->record.frames_hash}};
+    out.WriteFile(dir + "bundle.json", bundle.dump(1) + "\n");
+    out.WriteFile(dir + "replay.sh",
+                  "#!/bin/sh\n# Reruns seed " + std::to_string(seed) + " of " + info.name +
+                      " alone, with the numbers of the run it failed in (bundle.json). Usage: replay.sh [OUT_DIR]\n"
+                      "# `testbed` is build/testbed of revision " + summary.revision + ".\nexec " + command +
+                      " --out \"${1:-replay_seed_" + std::to_string(seed) + "}\"\n");
+    try {
+      ScopedOverrides scope(info.file, replay.overrides);
+      YAML::Emitter e;
+      e << yaml_detail::LoadScenarioFile(info.file);
+      out.WriteFile(dir + "scenario.yaml", "# " + info.file + " as seed " + std::to_string(seed) +
+                                               " ran it (overrides applied; relative paths are relative to that file)\n" +
+                                               e.c_str() + "\n");
+    } catch (const ScenarioError&) {
+      // the file changed or went away since the run (a merge of old shards): the bundle says so by its absence
+    }
+    nlohmann::json record = {{"record", RunRecordToJson(r->record)}};
+    if (r->record.completed) record["result"] = scenario.SaveSeed(*r);
+    out.WriteFile(dir + "record.json", record.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   }
 }
 
@@ -229,6 +299,8 @@ ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const
   summary.seeds = options.seeds;
   summary.revision = BuildRevision();
   summary.command = options.command;
+  // Before the run's own pooling: each failing seed judged alone (its bundle), then the whole run.
+  WriteReplayBundles(scenario, all, summary, options.replay, out);
   PooledVerdict verdict = PoolAndJudge(scenario, all);
   summary.metrics = std::move(verdict.metrics);
   for (const auto& [name, value] : summary.metrics) {
@@ -257,6 +329,7 @@ ScenarioSummary RunScenario(Scenario& scenario, const RunOptions& options, const
   summary_options.seeds = options.seeds;
   summary_options.command = options.command;
   summary_options.baseline = options.baseline;
+  summary_options.replay = options.replay;
   OutputDir out(out_dir);
   SeedLoopOptions loop;
   loop.seeds = options.seeds;

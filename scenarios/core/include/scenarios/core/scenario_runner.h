@@ -13,15 +13,25 @@
 #include <vector>
 
 #include "scenarios/core/baseline.h"
+#include "scenarios/core/scenario_overrides.h"
 #include "scenarios/core/scenario_system.h"
 
 namespace scenarios {
+
+// What reruns one seed of a run (its replay bundle, failures/seed_<K>/): the form (--ci changes a dataset's cases and
+// an envelope's grid), the --set overrides, and the build's library versions (the CLI's: the core knows no library).
+struct ReplayContext {
+  bool ci = false;
+  std::vector<FieldOverride> overrides;
+  nlohmann::json build = nlohmann::json::object();
+};
 
 struct RunOptions {
   std::vector<int> seeds;     // which seeds, in this order (SelectSeeds)
   int save_frames_every = 0;  // frames of the first seed run
   std::string command;        // the exact command line, for summary.json
   const BaselineSummary* baseline = nullptr;  // compare with it (CheckBaselineIsOf first: a mismatch is bad input)
+  ReplayContext replay;
 };
 
 // The seeds to run: `seed_spec` ("K", "K-L", "K,M,N" or a mix: "1-3,7") if given, else 1..count if count > 0,
@@ -47,11 +57,18 @@ std::vector<std::unique_ptr<SeedResult>> RunSeeds(Scenario& scenario, const Seed
 // The second half: pools `results` (every seed of the run, in seed-list order), makes the intervals, evaluates the
 // criteria, checks flakiness, compares with the baseline, and writes the report, summary.json, junit.xml and
 // runs.jsonl (rewritten from the results, in order) into `out`'s staging folder. Does not commit `out`.
+// Replay bundles (issue 12 item 6, first part): every seed that did not complete, or whose own numbers miss a criterion
+// (each criterion judged on that seed alone, plainly, without its confidence; a metric the seed does not have gives
+// no verdict), gets failures/seed_<K>/: bundle.json (seed, failure reason, the criteria it missed, the command that
+// reruns it, scenario file and content hash, overrides, revision, library versions), replay.sh (that command),
+// scenario.yaml (the file as it ran, overrides applied) and record.json (its runs.jsonl record and the system's saved
+// result: trajectories, frames, whatever SaveSeed keeps).
 struct SummaryOptions {
   std::vector<int> seeds;
   std::string command;
   const BaselineSummary* baseline = nullptr;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();  // for wall_s
+  ReplayContext replay;
 };
 ScenarioSummary SummariseSeeds(const Scenario& scenario, const std::vector<const SeedResult*>& results,
                                const SummaryOptions& options, const OutputDir& out);
