@@ -17,8 +17,10 @@ ctest --output-on-failure --timeout 1500 -j"$(nproc)" "$@" | tee "$log" || statu
 end=$(date +%s)
 echo
 echo "slowest tests (s):"
+# awk, not head: head would close the pipe early, and sort's SIGPIPE would end this script with 141 under pipefail
+# (seen in the chroot CI with 810 tests), whatever the tests did.
 grep -E '^ *[0-9]+/[0-9]+ Test +#' "$log" | sed -E 's/^.*Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' |
-  sort -rn | head -15 | awk '{printf "  %8.1f  %s\n", $1, $2}'
+  sort -rn | awk 'NR <= 15 {printf "  %8.1f  %s\n", $1, $2}'
 grep -E '^ *[0-9]+/[0-9]+ Test +#' "$log" | sed -E 's/^.* ([0-9.]+) sec$/\1/' |
   awk -v n="$(nproc)" '{s += $1} END {printf "sum of test times %.0f s on %d cores\n", s, n}'
 echo "setup and build $((built - start)) s, tests $((end - built)) s, all $((end - start)) s"
