@@ -56,37 +56,32 @@ add_test(NAME scenarios.keypoint_dataset.train_smoke
                  ${CMAKE_CURRENT_BINARY_DIR}/train_smoke_scratch)
 set_tests_properties(scenarios.keypoint_dataset.train_smoke PROPERTIES TIMEOUT 600)
 
+# testbed_cli_test(NAME): scenarios.cli_NAME runs cli_NAME_test.sh on the testbed binary, in a scratch folder of its own.
+function(testbed_cli_test name)
+  add_test(NAME scenarios.cli_${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_${name}_test.sh $<TARGET_FILE:testbed>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_${name}_scratch)
+endfunction()
+
 # Every kind of bad input exits with 2, one stderr line naming file and field, and no output folder.
-add_test(NAME scenarios.cli_bad_input
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+testbed_cli_test(bad_input)
 
 # --baseline end to end: a tiny furniture run against its own summary (all unchanged) and against a better one.
-add_test(NAME scenarios.cli_baseline
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_baseline_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_baseline_scratch)
+testbed_cli_test(baseline)
 
 # Shards (run --shard K/N), merge and --jobs end to end on the tiny furniture scenario: the same summary as one run.
-add_test(NAME scenarios.cli_parallel
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_parallel_scratch)
+testbed_cli_test(parallel)
 
 # Every camera fault at a high level in each system that has them: every run ends with a verdict, the fault_* metrics
 # show what was injected (issue 13 item 3). ~40 s.
-add_test(NAME scenarios.cli_faults
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_faults_scratch)
+testbed_cli_test(faults)
 
 # Replay bundles: written for the failing seeds only; each bundle's replay.sh reproduces its seed (issue 12 item 6).
-add_test(NAME scenarios.cli_replay_bundle
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_replay_bundle_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_bundle_scratch)
+testbed_cli_test(replay_bundle)
 
 # `testbed sweep` on a tiny scenario: grid order, verdicts, every output file, a point's command reproducing it alone,
 # --jobs 2 and a resumed sweep equal to one process (issue 12 item 1). ~50 s.
-add_test(NAME scenarios.cli_sweep
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_sweep_test.sh $<TARGET_FILE:testbed>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_scratch)
+testbed_cli_test(sweep)
 
 # scripts/cluster/ end to end: Kubernetes' Indexed Job commands (JOB_COMPLETION_INDEX) and a private single-node Slurm
 # cluster (slurm_submit.sh: job array + afterany merge job) give the local run's summary. Skipped (77) unless root
